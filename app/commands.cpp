@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <cstdio>
+#include <optional>
 
 #include "app/progress_bar.h"
 #include "mesh/case.h"
@@ -11,6 +12,7 @@
 #include "mesh/io/grid_file.h"
 #include "mesh/stage/mesh_stage.h"
 #include "projection/projection_stage.h"
+#include "solver/stage/solve_stage.h"
 #include "solver/optics/report.h"
 #include "validation/validate.h"
 
@@ -30,11 +32,6 @@ void check_overwrite(const Options& o, const Case& c, const fs::path& file) {
 }
 
 }  // namespace
-
-int cmd_stage_missing(const std::string& name, const std::string& what) {
-  throw Error(ErrorCategory::NotImplemented,
-              "'vst " + name + "' is not available in this version: " + what + " is not implemented yet");
-}
 
 int cmd_check(const Options& o) {
   const Case c = load_case(o.case_file, o.overrides);
@@ -71,32 +68,66 @@ int cmd_mesh(const Options& o) {
   return 0;
 }
 
-int cmd_project(const Options& o) {
-  const Case c = load_case(o.case_file, o.overrides);
-  const fs::path out = output_dir(o, c);
+mesh::MeshFile read_stage_mesh(const Case& c, const fs::path& out) {
   const fs::path mesh_path = out / "mesh.h5";
   if (!fs::exists(mesh_path))
     throw Error(ErrorCategory::InputFile, "no mesh.h5 in the output folder: run 'vst mesh' first", {mesh_path.string()});
-  check_overwrite(o, c, out / "metrics.json");
-  const mesh::MeshFile m = mesh::read_mesh_file(mesh_path);
+  mesh::MeshFile m = mesh::read_mesh_file(mesh_path);
   // A mesh made from another version of the case would silently render the wrong scene.
   const auto it = m.provenance.find("hash:" + c.file.filename().string());
   if (it != m.provenance.end() && it->second != mesh::file_hash(c.file))
     spdlog::warn("the case file changed since mesh.h5 was made; re-run 'vst mesh' if the geometry or medium changed");
-  const fs::path solution_path = out / "solution.h5";
-  if (fs::exists(solution_path))
-    throw Error(ErrorCategory::NotImplemented, "reading solution.h5 is not implemented yet (issues 5 and 6)",
-                {solution_path.string()});
-  if (c.solver.method != "none")
-    spdlog::warn("left out: multiply scattered and interreflected light — the '{}' solver stage is not implemented "
-                 "yet, so the images hold direct light only (emission, single scattering, one diffuse reflection)",
-                 c.solver.method);
+  return m;
+}
+
+int cmd_solve(const Options& o) {
+  const Case c = load_case(o.case_file, o.overrides);
+  const fs::path out = output_dir(o, c);
+  const mesh::MeshFile m = read_stage_mesh(c, out);
+  check_overwrite(o, c, out / "solution.h5");
+  ConsoleProgress progress(o.quiet);
+  const auto report = solver::run_solver_stage(c, m, out, &progress);
+  for (const auto& n : report.notes) spdlog::info("left out: {}", n);
+  for (const auto& f : report.files) spdlog::info("wrote {}", f.string());
+  spdlog::info("solver stage: {:.2f} s", report.seconds);
+  return 0;
+}
+
+namespace {
+
+// The stored solution for the projection, checked against the mesh and the case; nullopt
+// when the case solves nothing.
+std::optional<solver::SolutionFile> load_solution(const Case& c, const mesh::MeshFile& m, const fs::path& out) {
+  const fs::path path = out / "solution.h5";
+  if (c.solver.method == "none") {
+    if (fs::exists(path)) spdlog::info("[solver] method = none: {} is not used", path.string());
+    return std::nullopt;
+  }
+  if (!fs::exists(path)) {
+    spdlog::warn("left out: multiply scattered and interreflected light — no solution.h5 (run 'vst solve'), so the "
+                 "images hold direct light only (emission, single scattering, one diffuse reflection)");
+    return std::nullopt;
+  }
+  solver::SolutionFile s = solver::read_solution_file(path);
+  if (s.mesh_fingerprint != solver::mesh_fingerprint(m.mesh))
+    throw Error(ErrorCategory::InputFile, "solution.h5 was solved on another mesh than mesh.h5: re-run 'vst solve'",
+                {path.string()});
+  if (s.solution.method() != c.solver.method)
+    throw Error(ErrorCategory::InputFile,
+                "solution.h5 was made with method '" + s.solution.method() + "' but the case asks for '" +
+                    c.solver.method + "': re-run 'vst solve'",
+                {path.string()});
+  return s;
+}
+
+int project(const Options& o, const Case& c, const mesh::MeshFile& m, const solver::Solution* solution) {
+  const fs::path out = output_dir(o, c);
   ConsoleProgress progress(o.quiet);
   std::optional<std::string> camera;
   if (!o.camera.empty()) camera = o.camera;
   std::optional<double> frame;
   if (o.frame >= 0) frame = o.frame;
-  const auto report = projection::run_projection_stage(c, m, nullptr, out, &progress, camera, frame);
+  const auto report = projection::run_projection_stage(c, m, solution, out, &progress, camera, frame);
   for (const auto& n : report.notes) spdlog::info("left out: {}", n);
   spdlog::info("projection: {} images, {} sensors, {} signs; {} rays, {} tet steps in {:.2f} s ({:.3g} rays/s)",
                report.images, report.sensors, report.signs, report.rays, report.tet_steps, report.render_seconds,
@@ -105,23 +136,43 @@ int cmd_project(const Options& o) {
   return 0;
 }
 
+}  // namespace
+
+int cmd_project(const Options& o) {
+  const Case c = load_case(o.case_file, o.overrides);
+  const fs::path out = output_dir(o, c);
+  const mesh::MeshFile m = read_stage_mesh(c, out);
+  check_overwrite(o, c, out / "metrics.json");
+  const auto s = load_solution(c, m, out);
+  return project(o, c, m, s ? &s->solution : nullptr);
+}
+
 int cmd_run(const Options& o) {
-  {
-    // Refuse up front, before any stage runs, if a result would be replaced without --overwrite.
-    const Case c = load_case(o.case_file, o.overrides);
-    check_overwrite(o, c, output_dir(o, c) / "mesh.h5");
-    if (o.until != "mesh") check_overwrite(o, c, output_dir(o, c) / "metrics.json");
-  }
-  Options stage = o;
-  stage.overwrite = true;  // checked above for this whole run
-  cmd_mesh(stage);
+  const Case c = load_case(o.case_file, o.overrides);
+  const fs::path out = output_dir(o, c);
+  // Refuse up front, before any stage runs, if a result would be replaced without --overwrite.
+  check_overwrite(o, c, out / "mesh.h5");
+  const bool solve = c.solver.method != "none" && o.until != "mesh";
+  if (solve) check_overwrite(o, c, out / "solution.h5");
+  if (o.until != "mesh" && o.until != "solve") check_overwrite(o, c, out / "metrics.json");
+  ConsoleProgress progress(o.quiet);
+  mesh::run_mesh_stage(c, out, &progress);
   if (o.until == "mesh") {
     spdlog::info("stopped after the mesh stage (--until mesh)");
     return 0;
   }
-  // The solver stage does not exist yet: `vst run` goes on to the projection with direct
-  // light only and says so (cmd_project); `vst solve` on its own is an error.
-  return cmd_project(stage);
+  const mesh::MeshFile m = mesh::read_mesh_file(out / "mesh.h5");
+  solver::SolutionFile s;
+  if (solve) {
+    const auto report = solver::run_solver_stage(c, m, out, &progress, &s);
+    for (const auto& n : report.notes) spdlog::info("left out: {}", n);
+    spdlog::info("solver stage: {:.2f} s", report.seconds);
+  }
+  if (o.until == "solve") {
+    spdlog::info("stopped after the solver stage (--until solve)");
+    return 0;
+  }
+  return project(o, c, m, solve ? &s.solution : nullptr);
 }
 
 int cmd_optics(const Options& o) {

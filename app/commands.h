@@ -19,11 +19,11 @@ struct Options {
 
 int cmd_check(const Options& o);
 int cmd_mesh(const Options& o);
+int cmd_solve(const Options& o);
 int cmd_run(const Options& o);
 int cmd_project(const Options& o);
 int cmd_validate(const Options& o);
 int cmd_optics(const Options& o);
 // A subcommand whose stage does not exist yet: says so, exits non-zero.
-int cmd_stage_missing(const std::string& name, const std::string& what);
 
 }  // namespace vst::app

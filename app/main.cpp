@@ -62,7 +62,7 @@ int main(int argc, char** argv) {
     if (opt.threads > 0) omp_set_num_threads(opt.threads);
     if (*check) return app::cmd_check(opt);
     if (*mesh) return app::cmd_mesh(opt);
-    if (*solve) return app::cmd_stage_missing("solve", "the solver stage (issues 5 and 6)");
+    if (*solve) return app::cmd_solve(opt);
     if (*project) return app::cmd_project(opt);
     if (*run) return app::cmd_run(opt);
     if (*validate) return app::cmd_validate(opt);

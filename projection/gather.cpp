@@ -39,6 +39,7 @@ Gatherer::Gatherer(const GatherScene& s) : scene_(s) {
     sh_order_ = sol.sh_order();
     sh_k_ = sol.sh_coefficients();
     require(sh_order_ >= 0 && sh_order_ <= 16, "solution SH order must lie in 0..16");
+    indirect_ = IndirectSurface(mesh, *s.surfaces, sol.frames[static_cast<std::size_t>(s.solution_frame)], bands_);
   }
 }
 
@@ -77,7 +78,11 @@ GatherSample Gatherer::trace(const glm::dvec3& origin, const glm::dvec3& dir, st
       if (emission) j += medium.emission(seg.tet, b);
       if (frame) {
         const double* c = &frame->tet_source[(static_cast<std::size_t>(seg.tet) * nb + b) * sh_k_];
-        for (int k = 0; k < sh_k_; ++k) j += c[k] * sh[static_cast<std::size_t>(k)];
+        double js = 0;
+        for (int k = 0; k < sh_k_; ++k) js += c[k] * sh[static_cast<std::size_t>(k)];
+        // A truncated SH series of a non-negative source can dip below 0 in some directions
+        // (ringing of a forward peak): radiance must not, so the dip is cut off.
+        j += std::max(js, 0.0);
       }
       const double T = std::exp(-tau[static_cast<std::size_t>(b)]);
       if (j != 0) out.radiance[b] += T * j * l * source_factor(tb);
@@ -122,9 +127,7 @@ GatherSample Gatherer::trace(const glm::dvec3& origin, const glm::dvec3& dir, st
       optics::BandSpectrum E = scene_.direct->irradiance(p, n_in, seed_of(seed, ~std::uint64_t{0}));
       for (int b = 0; b < nb; ++b) L[b] += s.reflectance[b] / std::numbers::pi * E[b];
     }
-    if (frame)
-      for (int b = 0; b < nb; ++b)
-        L[b] += frame->patch_radiance[static_cast<std::size_t>(out.hit_patch) * nb + static_cast<std::size_t>(b)];
+    if (frame) indirect_.add_radiance(face, out.hit_point, &L[0]);
   }
   for (int b = 0; b < nb; ++b) out.radiance[b] += std::exp(-tau[static_cast<std::size_t>(b)]) * L[b];
   return out;

@@ -27,7 +27,8 @@
 // | opaque             | T [L_e(x_h) + rho/pi E_direct(x_h; n) + L_indirect(patch)]               |
 // |                    | L_e: emission (texture for signs, surfaces.h); E_direct by shadow rays  |
 // |                    | at the hit point (DirectLight::irradiance: sharp shadows);              |
-// |                    | L_indirect: Solution patch_radiance (rho E_indirect / pi)               |
+// |                    | L_indirect: Solution patch_radiance (rho E_indirect / pi), made seam-free|
+// |                    | by linear interpolation of E_indirect over the plane (indirect_surface.h)|
 //
 // Once every band's optical depth from the eye exceeds 46 (T < 1e-20, the direct engine's
 // cut-off, transmittance.h) further terms are dropped, but the walk goes on to find the wall
@@ -39,6 +40,7 @@
 #include <glm/vec3.hpp>
 
 #include "mesh/field/tet_walker.h"
+#include "projection/indirect_surface.h"
 #include "projection/surfaces.h"
 #include "solver/direct/direct_light.h"
 #include "solver/direct/medium_optics.h"
@@ -81,6 +83,7 @@ private:
   int bands_ = 0;
   bool use_solution_ = false;
   int sh_order_ = 0, sh_k_ = 1;
+  IndirectSurface indirect_;
 };
 
 }  // namespace vst::projection

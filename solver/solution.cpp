@@ -17,6 +17,7 @@ Solution::Solution(int num_bands, std::size_t num_patches, std::size_t num_tets,
     FrameSolution f;
     f.time = t;
     f.patch_radiance.assign(num_patches * nb, 0.0);
+    f.patch_irradiance.assign(num_patches * nb, 0.0);
     f.tet_source.assign(num_tets * nb * k, 0.0);
     f.tet_fluence.assign(num_tets * nb, 0.0);
     f.tet_flux.assign(num_tets * nb * 3, 0.0);
@@ -49,10 +50,11 @@ double Solution::source(std::size_t frame, std::size_t tet, int band, const glm:
 void Solution::validate() const {
   const std::size_t nb = std::size_t(bands_), k = std::size_t(sh_coefficients());
   for (const FrameSolution& f : frames) {
-    require(f.patch_radiance.size() == patches_ * nb && f.tet_source.size() == tets_ * nb * k &&
+    require(f.patch_radiance.size() == patches_ * nb && f.patch_irradiance.size() == patches_ * nb &&
+                f.tet_source.size() == tets_ * nb * k &&
                 f.tet_fluence.size() == tets_ * nb && f.tet_flux.size() == tets_ * nb * 3,
             "Solution: a frame's arrays do not match its sizes");
-    for (const auto* v : {&f.patch_radiance, &f.tet_source, &f.tet_fluence, &f.tet_flux})
+    for (const auto* v : {&f.patch_radiance, &f.patch_irradiance, &f.tet_source, &f.tet_fluence, &f.tet_flux})
       require(std::all_of(v->begin(), v->end(), [](double x) { return std::isfinite(x); }),
               "Solution: non-finite value");
   }

@@ -15,6 +15,9 @@
 // |                    | SH coefficients, k = l (l + 1) + m   |                 | + j(w) + (direct single scatter),|
 // |                    |                                      |                 | j(w) = sum_k c_k Y_k(w), w the    |
 // |                    |                                      |                 | propagation direction            |
+// | patch_irradiance   | [patch * bands + band]               | lx              | total incident E (direct +        |
+// |                    |                                      |                 | indirect), patch mean: wall flux  |
+// |                    |                                      |                 | for heat-transfer comparisons     |
 // | tet_fluence        | [tet * bands + band]                 | lx              | total G (direct + indirect), for  |
 // |                    |                                      |                 | comparisons and ParaView          |
 // | tet_flux           | [(tet * bands + band) * 3 + axis]    | lx              | total radiative flux vector       |
@@ -33,7 +36,7 @@ namespace vst::solver {
 
 struct FrameSolution {
   double time = 0;  // s, the medium frame this solves
-  std::vector<double> patch_radiance, tet_source, tet_fluence, tet_flux;
+  std::vector<double> patch_radiance, patch_irradiance, tet_source, tet_fluence, tet_flux;
 };
 
 class Solution {

@@ -1,5 +1,5 @@
 #pragma once
-// Internal to mesh/io/*.cpp: RAII handles and checked read/write helpers over the HDF5 C API.
+// Internal to the HDF5 adapters (mesh/io/*.cpp, solver/stage/solution_file.cpp): RAII handles and checked read/write helpers over the HDF5 C API.
 // Never include this from a public header (DESIGN.md: HDF5 types stay in .cpp adapters).
 //
 // Every failure becomes vst::Error: InputFile for readers (message names the dataset or

@@ -61,13 +61,14 @@ TEST(Cli, HelpListsEverySubcommand) {
     EXPECT_NE(r.output.find(s), std::string::npos) << s;
 }
 
-TEST(Cli, MissingStageSaysSoAndFails) {
+TEST(Cli, MissingInputSaysSoAndFails) {
   const fs::path d = temp_dir("missing");
   write(d / "case.toml", kBox);
+  // The solver reads the mesh stage's file: without mesh.h5 it says so.
   const CliRun r = run_vst("solve " + (d / "case.toml").string());
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.output.find("vst: error:"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("not implemented"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("run 'vst mesh' first"), std::string::npos) << r.output;
   // The projection reads the mesh stage's file, never its code: without mesh.h5 it says so.
   const CliRun p = run_vst("project " + (d / "case.toml").string());
   EXPECT_NE(p.status, 0);

@@ -151,6 +151,7 @@ TEST(Gather, StoredSolutionSourceAndPatchRadianceAreIntegratedAnalytically) {
   o.extinction = kappa;
   o.albedo = 0.4;  // scattering, but no lights: only the stored source shines
   BoxScene s = testing::make_box_scene(o);
+  s.c.materials[0].reflectance = Rgb(0.5);  // stored indirect light needs walls that reflect
   s.c.cameras.push_back(testing::pinhole("cam", {0.5, 0.5, 0.3}, {0.6, 0.5, 1.0}, 90, 12, 12, 4));
   const int nb = 3;
   solver::Solution sol(nb, s.file.mesh.patches.size(), s.file.mesh.num_tets(), 1, {0.0}, "test");

@@ -64,6 +64,7 @@ void assign_wall_patches(StructuredDomain& d) {
       Patch patch;
       patch.material = 0;
       patch.normal[axis] = -plane.fluid_side;
+      patch.surface = int(d.patch_planes.size()) - 1;  // one planar surface per wall plane
       m.patches.push_back(patch);
       it = d.patch_planes.end() - 1;
     }

@@ -1,0 +1,68 @@
+#pragma once
+// out/solution.h5 + out/solution.xdmf: the solver stage's product (docs/file-formats.md,
+// "solution.h5"). HDF5 types stay in the .cpp.
+//
+// | object                         | type / shape          | unit     | meaning                              |
+// |--------------------------------|-----------------------|----------|--------------------------------------|
+// | / attrs format, format_version | "vst-solution", 1     |          |                                      |
+// | / attrs method, sh_order       | string, int           |          | zone | dom | ...; stored SH order     |
+// | / attrs mesh_fingerprint       | string                |          | of the mesh solved (counts + hash)   |
+// | /bands/names                   | B strings             |          | band names (R G B, grey, ...)        |
+// | /times                         | T f64                 | s        | one per frame                        |
+// | /frame_NNNN/patch_radiance     | P x B f64             | cd/m^2   | indirect reflected radiance          |
+// | /frame_NNNN/patch_irradiance   | P x B f64             | lx       | total incident E                     |
+// | /frame_NNNN/tet_source         | M x B x K f64         | cd/m^3   | SH coefficients of j (solution.h)    |
+// | /frame_NNNN/tet_fluence        | M x B f64             | lx       | total G                              |
+// | /frame_NNNN/tet_flux           | M x B x 3 f64         | lx       | total q                              |
+// | /frame_NNNN/view/*             | per band M, M x 3, F  |          | the same per band, boundary values   |
+// |                                |                       |          | per face: for ParaView only          |
+// | /frame_NNNN attrs              | iterations, residual, converged, energy_rel_error, seconds ... |
+// | /frame_NNNN/balance/*          | B f64 each            | lm (W)   | source, absorbed_walls, absorbed_gas,|
+// |                                |                       |          | escaped (collided field)             |
+// | /frame_NNNN/left_out           | strings               |          | what the scene did not need          |
+// | /provenance attrs              | strings               |          | case hash, settings, versions        |
+//
+// solution.xdmf: a temporal collection; per frame the tets (G, q, isotropic source per band)
+// and the boundary triangles (E, L_indirect per band), geometry from mesh.h5 beside it.
+#include <filesystem>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "mesh/io/mesh_file.h"
+#include "solver/solution.h"
+
+namespace vst::solver {
+
+struct FrameReport {
+  int iterations = 0;
+  double residual = 0;
+  bool converged = true;
+  double energy_rel_error = 0;       // collided field balance (transport/problem.h)
+  double direct_rel_error = 0;       // direct: |Phi_lights - absorbed/extinguished| / Phi_lights
+  double seconds_direct = 0, seconds_solve = 0;
+  std::vector<double> source, absorbed_walls, absorbed_gas, escaped;  // per band
+  std::vector<std::string> left_out;
+  std::vector<std::pair<std::string, double>> metrics;
+};
+
+struct SolutionFile {
+  Solution solution;
+  std::vector<std::string> band_names;
+  std::string mesh_fingerprint;
+  std::vector<FrameReport> reports;  // one per frame
+  std::map<std::string, std::string> provenance;
+};
+
+// Counts and a 64-bit FNV-1a hash of points, tets and patch assignment: "same mesh" check.
+std::string mesh_fingerprint(const mesh::TetMesh& m);
+
+// Writes solution.h5 and solution.xdmf into `folder` atomically (temporary names, renamed when
+// complete). Refuses inconsistent data (Solution::validate) before writing anything.
+void write_solution_file(const std::filesystem::path& folder, const SolutionFile& s, const mesh::MeshFile& mesh);
+
+// Reads solution.h5; vst::Error(InputFile) naming the file and dataset on any problem.
+SolutionFile read_solution_file(const std::filesystem::path& h5_path);
+
+}  // namespace vst::solver

@@ -1,0 +1,181 @@
+#include "solver/stage/solve_stage.h"
+
+#include <chrono>
+#include <algorithm>
+#include <cmath>
+
+#include <spdlog/spdlog.h>
+
+#include "mesh/error.h"
+#include "solver/stage/frame_problem.h"
+#if VST_HAVE_ZONE
+#include "solver/zone/zone_solver.h"
+#endif
+#if VST_HAVE_DOM
+#include "solver/dom/dom_solver.h"
+#endif
+
+namespace vst::solver {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+transport::TransportResult solve_collided(const Case& c, const transport::TransportProblem& p, ProgressSink* progress) {
+  const std::string& m = c.solver.method;
+#if VST_HAVE_ZONE
+  if (m == "zone") return zone::solve_zone(p, zone::zone_settings(c.solver), progress);
+#endif
+#if VST_HAVE_DOM
+  if (m == "dom") return dom::solve_dom(p, dom::dom_settings(c.solver), progress);
+#endif
+  (void)p;
+  (void)progress;
+  throw Error(ErrorCategory::NotImplemented, "solver method '" + m + "' is not available in this VST build",
+              c.solver.where);
+}
+
+// NaN, Inf or negative values where they first appear (DESIGN: never propagate into images).
+void check_frame(const FrameSolution& f, int bands, int sh_k, double time) {
+  auto fail = [&](const std::string& what, std::size_t i) {
+    throw Error(ErrorCategory::Numerical, what + " " + std::to_string(i) + " of frame t = " + std::to_string(time) +
+                                              " s is negative or not finite: the solver broke down");
+  };
+  const std::size_t nb = std::size_t(bands);
+  for (std::size_t i = 0; i < f.patch_radiance.size(); ++i)
+    if (!(f.patch_radiance[i] >= 0) || !std::isfinite(f.patch_radiance[i])) fail("indirect radiance of patch", i / nb);
+  for (std::size_t i = 0; i < f.patch_irradiance.size(); ++i)
+    if (!(f.patch_irradiance[i] >= 0) || !std::isfinite(f.patch_irradiance[i])) fail("irradiance of patch", i / nb);
+  for (std::size_t i = 0; i < f.tet_fluence.size(); ++i)
+    if (!(f.tet_fluence[i] >= 0) || !std::isfinite(f.tet_fluence[i])) fail("fluence G of tet", i / nb);
+  for (std::size_t i = 0; i < f.tet_source.size(); ++i) {
+    const bool mean = i % std::size_t(sh_k) == 0;  // the direction mean c_0 must be >= 0
+    if (!std::isfinite(f.tet_source[i]) || (mean && f.tet_source[i] < 0)) fail("source of tet", i / std::size_t(sh_k) / nb);
+  }
+  for (std::size_t i = 0; i < f.tet_flux.size(); ++i)
+    if (!std::isfinite(f.tet_flux[i])) fail("flux of tet", i / 3 / nb);
+}
+
+// Adds the direct parts to the collided ones; returns the direct balance error.
+double add_direct(const FrameProblem& fp, FrameSolution& f) {
+  const transport::TransportProblem& p = fp.problem;
+  const std::size_t nb = std::size_t(p.num_bands);
+  double received = 0;  // band-summed lm (W): the check is per total, lights have one spectrum
+  if (p.has_patch_direct())
+    for (std::size_t i = 0; i < p.num_patches(); ++i)
+      for (std::size_t b = 0; b < nb; ++b) {
+        const double E = p.patch_direct.irradiance(i, int(b));
+        f.patch_irradiance[i * nb + b] += E;
+        received += fp.bands[int(b)].luminance_weight * E * p.mesh->patches[i].area;
+      }
+  if (p.has_tet_direct())
+    for (std::size_t t = 0; t < p.num_tets(); ++t)
+      for (std::size_t b = 0; b < nb; ++b) {
+        f.tet_fluence[t * nb + b] += p.tet_direct.fluence(t, int(b));
+        for (std::size_t k = 0; k < 3; ++k) f.tet_flux[(t * nb + b) * 3 + k] += p.tet_direct.flux[(t * nb + b) * 3 + k];
+        received += fp.bands[int(b)].luminance_weight * p.tet_direct.absorbed(t, int(b));
+      }
+  const double emitted = fp.lights.empty() ? 0.0 : fp.lights.luminous_flux();
+  return emitted > 0 ? std::abs(emitted - received) / emitted : 0.0;
+}
+
+}  // namespace
+
+bool method_available(const std::string& method) {
+#if VST_HAVE_ZONE
+  if (method == "zone") return true;
+#endif
+#if VST_HAVE_DOM
+  if (method == "dom") return true;
+#endif
+  return method == "none";
+}
+
+SolutionFile solve_frames(const Case& c, const mesh::MeshFile& file, ProgressSink* progress, double frame_time) {
+  if (!method_available(c.solver.method))
+    throw Error(ErrorCategory::NotImplemented,
+                "solver method '" + c.solver.method + "' is not available in this VST build", c.solver.where);
+  if (c.solver.method == "none")
+    throw Error(ErrorCategory::Usage, "[solver] method = \"none\": there is nothing to solve (`vst project` draws "
+                                      "direct light only)", c.solver.where);
+  std::vector<std::size_t> frames;
+  const std::size_t nf = std::max<std::size_t>(1, file.medium_times.size());
+  for (std::size_t f = 0; f < nf; ++f) frames.push_back(f);
+  if (frame_time >= 0 && !file.medium_times.empty()) {
+    std::size_t best = 0;
+    for (std::size_t f = 1; f < file.medium_times.size(); ++f)
+      if (std::abs(file.medium_times[f] - frame_time) < std::abs(file.medium_times[best] - frame_time)) best = f;
+    frames = {best};
+  }
+
+  SolutionFile out;
+  std::vector<double> times;
+  std::vector<FrameSolution> solved;
+  int sh_order = 0;
+  for (std::size_t f : frames) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const FrameProblem fp(c, file, f);
+    const auto t1 = std::chrono::steady_clock::now();
+    transport::TransportResult r = solve_collided(c, fp.problem, progress);
+    FrameReport rep;
+    rep.seconds_solve = seconds_since(t1);
+    rep.seconds_direct = std::chrono::duration<double>(t1 - t0).count();
+    rep.iterations = r.iterations;
+    rep.residual = r.residual;
+    rep.converged = r.converged;
+    rep.energy_rel_error = r.balance.rel_error;
+    rep.source = r.balance.source;
+    rep.absorbed_walls = r.balance.absorbed_walls;
+    rep.absorbed_gas = r.balance.absorbed_gas;
+    rep.escaped = r.balance.escaped;
+    rep.left_out = r.left_out;
+    rep.metrics = r.metrics;
+    r.frame.time = fp.problem.time;
+    rep.direct_rel_error = add_direct(fp, r.frame);
+    check_frame(r.frame, fp.problem.num_bands, (r.sh_order + 1) * (r.sh_order + 1), fp.problem.time);
+    spdlog::info("solve {} frame t = {:g} s: {} iterations, residual {:.2e}{}, energy balance {:.2e} (collided), "
+                 "{:.2e} (direct); direct {:.2f} s, solve {:.2f} s",
+                 c.solver.method, fp.problem.time, r.iterations, r.residual, r.converged ? "" : " NOT CONVERGED",
+                 rep.energy_rel_error, rep.direct_rel_error, rep.seconds_direct, rep.seconds_solve);
+    if (out.band_names.empty())
+      for (int b = 0; b < fp.bands.size(); ++b) out.band_names.push_back(fp.bands[b].name);
+    sh_order = r.sh_order;
+    times.push_back(r.frame.time);
+    solved.push_back(std::move(r.frame));
+    out.reports.push_back(std::move(rep));
+  }
+  out.solution = Solution(int(out.band_names.size()), file.mesh.patches.size(), file.mesh.num_tets(), sh_order, times,
+                          c.solver.method);
+  for (std::size_t i = 0; i < solved.size(); ++i) out.solution.frames[i] = std::move(solved[i]);
+  out.solution.validate();
+  out.mesh_fingerprint = mesh_fingerprint(file.mesh);
+  out.provenance["case"] = c.file.string();
+  out.provenance["method"] = c.solver.method;
+  out.provenance["tolerance"] = std::to_string(c.solver.tolerance);
+  out.provenance["max_iterations"] = std::to_string(c.solver.max_iterations);
+  out.provenance["seed"] = std::to_string(c.solver.seed);
+  return out;
+}
+
+SolveReport run_solver_stage(const Case& c, const mesh::MeshFile& file, const fs::path& out_dir, ProgressSink* progress,
+                             SolutionFile* result) {
+  const auto t0 = std::chrono::steady_clock::now();
+  SolutionFile s = solve_frames(c, file, progress);
+  SolveReport report;
+  for (const FrameReport& r : s.reports) {
+    for (const std::string& n : r.left_out)
+      if (std::find(report.notes.begin(), report.notes.end(), n) == report.notes.end()) report.notes.push_back(n);
+    if (!r.converged) report.notes.push_back("a frame did not converge within [solver] max_iterations");
+  }
+  write_solution_file(out_dir, s, file);
+  report.files = {out_dir / "solution.h5", out_dir / "solution.xdmf"};
+  report.seconds = seconds_since(t0);
+  if (result) *result = std::move(s);
+  return report;
+}
+
+}  // namespace vst::solver

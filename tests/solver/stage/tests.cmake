@@ -1,0 +1,8 @@
+# solver/stage: the frame problem (surfaces, direct inputs) and the solution file. Meshes come
+# from the structured test generator, so no TetGen is needed.
+set(VST_STAGE_TEST_SCENES ${PROJECT_SOURCE_DIR}/tests/solver/direct/scenes.cpp
+    ${PROJECT_SOURCE_DIR}/tests/mesh/field/structured_mesh.cpp)
+foreach(t frame_problem solution_file)
+  vst_test(stage_${t}_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/${t}_test.cpp ${VST_STAGE_TEST_SCENES}
+           LIBS vst_solver_frame LABELS unit)
+endforeach()
