@@ -8,6 +8,7 @@ packages=(
   libglm-dev libopenimageio-dev openimageio-tools libtomlplusplus-dev
   libcli11-dev libspdlog-dev libfmt-dev libeigen3-dev libhdf5-dev
   libgtest-dev libgmock-dev libbenchmark-dev libomp-dev
+  clang-14 libclang-rt-14-dev
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -26,6 +26,10 @@ add_library(vst_mesh_stage STATIC ${VST_MESH_STAGE_SOURCES})
 target_link_libraries(vst_mesh_stage PUBLIC vst_mesh_core vst_mesh_field vst_mesh_io vst_mesh_geometry
   PRIVATE vst_warnings spdlog::spdlog fmt::fmt)
 
+file(GLOB VST_MESH_FDS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fds/*.cpp)
+add_library(vst_mesh_fds STATIC ${VST_MESH_FDS_SOURCES})
+target_link_libraries(vst_mesh_fds PUBLIC vst_mesh_core vst_mesh_field PRIVATE vst_warnings)
+
 add_library(vst_mesh INTERFACE)
-target_link_libraries(vst_mesh INTERFACE vst_mesh_core vst_mesh_field vst_mesh_io vst_mesh_geometry vst_mesh_stage)
+target_link_libraries(vst_mesh INTERFACE vst_mesh_core vst_mesh_field vst_mesh_io vst_mesh_geometry vst_mesh_stage vst_mesh_fds)
 add_library(vst::mesh ALIAS vst_mesh)

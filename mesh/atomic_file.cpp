@@ -1,7 +1,10 @@
 #include "mesh/atomic_file.h"
 
 #include <atomic>
+#include <cerrno>
+#include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <unistd.h>
 
@@ -9,6 +12,31 @@
 
 namespace vst {
 namespace fs = std::filesystem;
+
+namespace {
+
+// A run killed mid-write (SIGKILL, power loss of the process) leaves its temporary behind; the
+// next write of the same output removes those of processes that no longer exist, so killed
+// runs do not pile up hidden files. A live process's temporary is never touched.
+void remove_stale_temporaries(const fs::path& dir, const std::string& prefix) {
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.rfind(prefix, 0) != 0) continue;
+    const std::string rest = name.substr(prefix.size());  // "PID.N"
+    const std::size_t dot = rest.find('.');
+    if (dot == std::string::npos || dot == 0) continue;
+    char* end_ptr = nullptr;
+    const long pid = std::strtol(rest.c_str(), &end_ptr, 10);
+    if (end_ptr != rest.c_str() + dot || pid <= 0) continue;
+    if (::kill(pid_t(pid), 0) == -1 && errno == ESRCH) {
+      std::error_code rm;
+      fs::remove(it->path(), rm);
+    }
+  }
+}
+
+}  // namespace
 
 void write_atomically(const fs::path& path, const std::function<void(const fs::path&)>& write) {
   static std::atomic<unsigned> counter{0};
@@ -21,6 +49,7 @@ void write_atomically(const fs::path& path, const std::function<void(const fs::p
   std::string name = ".";
   name += path.filename().string();
   name += ".tmp.";
+  remove_stale_temporaries(dir, name);
   name += std::to_string(::getpid());
   name += '.';
   name += std::to_string(counter++);

@@ -2,6 +2,10 @@
 # light and Solution, never its zone/ or dom/ internals. OpenImageIO (EXR/PNG writers) and
 # OpenMP (pixels in parallel) stay private.
 file(GLOB_RECURSE VST_PROJECTION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# The Monte Carlo reference renderer needs the path tracer (solver/montecarlo).
+if(NOT TARGET vst_solver_montecarlo)
+  list(FILTER VST_PROJECTION_SOURCES EXCLUDE REGEX "/reference_render\\.cpp$")
+endif()
 if(VST_PROJECTION_SOURCES)
   add_library(vst_projection STATIC ${VST_PROJECTION_SOURCES})
   target_link_libraries(vst_projection PUBLIC vst_solver PRIVATE vst_warnings PkgConfig::OIIO OpenMP::OpenMP_CXX)
