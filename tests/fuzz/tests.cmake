@@ -20,7 +20,7 @@ set(VST_FUZZ_SEEDS_ies "${VST_SHARED_DIR}/assets/downlight_1000lm.ies;${VST_SHAR
 set(VST_FUZZ_SEEDS_eulumdat "${VST_SHARED_DIR}/assets/downlight_1000lm.ldt")
 set(VST_FUZZ_SEEDS_triangle_mesh "${CMAKE_CURRENT_LIST_DIR}/seeds/triangle_mesh")
 set(VST_FUZZ_SEEDS_stage_files "${CMAKE_CURRENT_LIST_DIR}/seeds/stage_files")
-set(VST_FUZZ_SEEDS_fds "${VST_SHARED_DIR}/fds/box_tiny")
+set(VST_FUZZ_SEEDS_fds "${CMAKE_CURRENT_LIST_DIR}/seeds/fds")
 
 if(VST_FUZZ)
   add_custom_target(vst_fuzz_all)
