@@ -8,6 +8,7 @@
 #include "app/progress_bar.h"
 #include "mesh/case.h"
 #include "mesh/error.h"
+#include "mesh/fds/fds_case.h"
 #include "mesh/geometry/boundary.h"
 #include "mesh/io/grid_file.h"
 #include "mesh/stage/mesh_stage.h"
@@ -34,7 +35,9 @@ void check_overwrite(const Options& o, const Case& c, const fs::path& file) {
 }  // namespace
 
 int cmd_check(const Options& o) {
-  const Case c = load_case(o.case_file, o.overrides);
+  std::vector<std::string> notes;
+  const Case c = mesh::load_stage_case(o.case_file, o.overrides, &notes);
+  for (const auto& n : notes) std::printf("fds geometry: %s\n", n.c_str());
   // Every file the case names is opened and checked, so a run never fails hours in.
   for (const auto& g : c.geometry) {
     std::vector<glm::dvec3> p;
@@ -47,12 +50,22 @@ int cmd_check(const Options& o) {
     std::printf("medium grid %d x %d x %d cells, %zu frames, t = %g .. %g s\n", f.nx(), f.ny(), f.nz(), f.times.size(),
                 f.times.front(), f.times.back());
   }
+  if (c.medium.type == MediumSettings::Type::Fds) {
+    std::vector<std::string> medium_notes;
+    const auto fields = mesh::fds::fds_medium_fields(c, &medium_notes);
+    for (const auto& n : medium_notes) std::printf("medium from %s\n", n.c_str());
+    for (const auto& f : fields)
+      std::printf("medium FDS mesh grid %d x %d x %d cells, %zu frames, t = %g .. %g s\n", f.nx(), f.ny(), f.nz(),
+                  f.times.size(), f.times.front(), f.times.back());
+  }
   std::printf("case %s: %zu enclosure box(es), %zu obstruction(s), %zu geometry file(s), %zu surface region(s)\n",
               c.file.string().c_str(), c.enclosures.size(), c.obstructions.size(), c.geometry.size(), c.surfaces.size());
   std::printf("  %zu material(s), %zu light(s), %zu camera(s), %zu sensor(s); medium: %s; solver: %s, bands %s\n",
               c.materials.size(), c.lights.size(), c.cameras.size(), c.sensors.size(),
               c.medium.type == MediumSettings::Type::None ? "none"
-              : c.medium.type == MediumSettings::Type::Homogeneous ? "homogeneous" : "grid",
+              : c.medium.type == MediumSettings::Type::Homogeneous ? "homogeneous"
+              : c.medium.type == MediumSettings::Type::Grid        ? "grid"
+                                                                   : "fds",
               c.solver.method.c_str(), c.solver.bands.c_str());
   std::printf("  output folder: %s\n", output_dir(o, c).string().c_str());
   std::printf("case OK\n");
@@ -60,7 +73,7 @@ int cmd_check(const Options& o) {
 }
 
 int cmd_mesh(const Options& o) {
-  const Case c = load_case(o.case_file, o.overrides);
+  const Case c = mesh::load_stage_case(o.case_file, o.overrides);
   const fs::path out = output_dir(o, c);
   check_overwrite(o, c, out / "mesh.h5");
   ConsoleProgress progress(o.quiet);
@@ -81,7 +94,7 @@ mesh::MeshFile read_stage_mesh(const Case& c, const fs::path& out) {
 }
 
 int cmd_solve(const Options& o) {
-  const Case c = load_case(o.case_file, o.overrides);
+  const Case c = mesh::load_stage_case(o.case_file, o.overrides);
   const fs::path out = output_dir(o, c);
   const mesh::MeshFile m = read_stage_mesh(c, out);
   check_overwrite(o, c, out / "solution.h5");
@@ -139,7 +152,7 @@ int project(const Options& o, const Case& c, const mesh::MeshFile& m, const solv
 }  // namespace
 
 int cmd_project(const Options& o) {
-  const Case c = load_case(o.case_file, o.overrides);
+  const Case c = mesh::load_stage_case(o.case_file, o.overrides);
   const fs::path out = output_dir(o, c);
   const mesh::MeshFile m = read_stage_mesh(c, out);
   check_overwrite(o, c, out / "metrics.json");
@@ -148,7 +161,7 @@ int cmd_project(const Options& o) {
 }
 
 int cmd_run(const Options& o) {
-  const Case c = load_case(o.case_file, o.overrides);
+  const Case c = mesh::load_stage_case(o.case_file, o.overrides);
   const fs::path out = output_dir(o, c);
   // Refuse up front, before any stage runs, if a result would be replaced without --overwrite.
   check_overwrite(o, c, out / "mesh.h5");
@@ -176,7 +189,7 @@ int cmd_run(const Options& o) {
 }
 
 int cmd_optics(const Options& o) {
-  const Case c = load_case(o.case_file, o.overrides);
+  const Case c = mesh::load_stage_case(o.case_file, o.overrides);
   std::fputs(optics::optics_report(c.medium, c.solver).c_str(), stdout);
   return 0;
 }

@@ -23,7 +23,7 @@ target_compile_options(vst_mesh_geometry PRIVATE -Wno-pedantic)
 
 file(GLOB VST_MESH_STAGE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/stage/*.cpp)
 add_library(vst_mesh_stage STATIC ${VST_MESH_STAGE_SOURCES})
-target_link_libraries(vst_mesh_stage PUBLIC vst_mesh_core vst_mesh_field vst_mesh_io vst_mesh_geometry
+target_link_libraries(vst_mesh_stage PUBLIC vst_mesh_core vst_mesh_field vst_mesh_io vst_mesh_geometry vst_mesh_fds
   PRIVATE vst_warnings spdlog::spdlog fmt::fmt)
 
 file(GLOB VST_MESH_FDS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fds/*.cpp)

@@ -34,6 +34,7 @@ std::vector<fs::path> Case::input_files() const {
   for (const auto& l : lights)
     if (!l.file.empty()) v.push_back(l.file);
   if (!medium.file.empty()) v.push_back(medium.file);
+  if (!fds.smv.empty() && fds.smv != medium.file) v.push_back(fds.smv);
   return v;
 }
 
@@ -222,20 +223,42 @@ SootOpticsSettings read_optics(TableReader r) {
 MediumSettings read_medium(TableReader r, const fs::path& folder) {
   MediumSettings m;
   m.where = r.where();
-  const std::string type = r.choice("type", "none", {"none", "homogeneous", "grid"});
-  m.type = type == "none" ? MediumSettings::Type::None
-           : type == "homogeneous" ? MediumSettings::Type::Homogeneous : MediumSettings::Type::Grid;
+  const std::string type = r.choice("type", "none", {"none", "homogeneous", "grid", "fds"});
+  m.type = type == "none"          ? MediumSettings::Type::None
+           : type == "homogeneous" ? MediumSettings::Type::Homogeneous
+           : type == "grid"        ? MediumSettings::Type::Grid
+                                   : MediumSettings::Type::Fds;
   if (m.type == MediumSettings::Type::None) {
     r.finish();
     return m;
   }
-  m.quantity = r.choice("quantity", "soot_density", {"soot_density", "extinction_coefficient"}) == "soot_density"
-                   ? MediumSettings::Quantity::SootDensity : MediumSettings::Quantity::Extinction;
+  if (m.type == MediumSettings::Type::Fds) {
+    // FDS outputs: soot density, extinction, optical density or visibility (inverted with C).
+    const std::string q = r.choice("quantity", "soot_density",
+                                   {"soot_density", "extinction_coefficient", "optical_density", "visibility"});
+    m.fds_quantity = q == "soot_density"             ? MediumSettings::FdsQuantity::SootDensity
+                     : q == "extinction_coefficient" ? MediumSettings::FdsQuantity::Extinction
+                     : q == "optical_density"        ? MediumSettings::FdsQuantity::OpticalDensity
+                                                     : MediumSettings::FdsQuantity::Visibility;
+    m.quantity = q == "soot_density" ? MediumSettings::Quantity::SootDensity : MediumSettings::Quantity::Extinction;
+    if (!r.has("file")) r.fail("", "missing required key 'file' (the FDS run's .smv)");
+    m.file = r.file_path("file", folder);
+    if (!fs::exists(m.file)) r.fail("file", "file not found: " + m.file.string());
+    if (m.file.extension() != ".smv") r.fail("file", "an FDS medium is read through the run's .smv file");
+    m.frames = r.numbers("frames");
+    m.frame_step = r.non_negative("frame_step", 0);
+    if (m.frame_step > 0 && !m.frames.empty()) r.fail("frame_step", "give either frames or frame_step, not both");
+    m.interpolate = r.boolean("interpolate", false);
+    m.visibility_factor = r.positive("visibility_factor", m.visibility_factor);
+  } else {
+    m.quantity = r.choice("quantity", "soot_density", {"soot_density", "extinction_coefficient"}) == "soot_density"
+                     ? MediumSettings::Quantity::SootDensity : MediumSettings::Quantity::Extinction;
+  }
   if (m.type == MediumSettings::Type::Homogeneous) {
     if (!r.has("value")) r.fail("", "missing required key 'value' (kg/m^3 or 1/m)");
     m.value = r.non_negative("value", 0);
     m.temperature = r.positive("temperature", m.temperature);
-  } else {
+  } else if (m.type == MediumSettings::Type::Grid) {
     if (!r.has("file")) r.fail("", "missing required key 'file'");
     m.file = r.file_path("file", folder);
     if (!fs::exists(m.file)) r.fail("file", "file not found: " + m.file.string());
@@ -249,6 +272,56 @@ MediumSettings read_medium(TableReader r, const fs::path& folder) {
   return m;
 }
 
+FdsSettings read_fds(TableReader r, const fs::path& folder, const std::string& file) {
+  FdsSettings f;
+  f.where = r.where();
+  if (!r.has("file")) r.fail("", "missing required key 'file' (the FDS run's .smv)");
+  f.smv = r.file_path("file", folder);
+  if (!fs::exists(f.smv)) r.fail("file", "file not found: " + f.smv.string());
+  f.material = r.string("material", f.material);
+  f.open_material = r.string("open_material", "");
+  if (const toml::node* n = r.consume("rule")) {
+    const toml::array* arr = n->as_array();
+    if (!arr || !arr->is_array_of_tables()) r.fail("rule", "expected one or more [[fds.rule]] tables");
+    for (std::size_t i = 0; i < arr->size(); ++i) {
+      TableReader t(*arr->get(i)->as_table(), "fds.rule[" + std::to_string(i) + "]", file);
+      FdsObstructionRule rule;
+      rule.where = t.where();
+      rule.obstruction = t.required_string("obstruction");
+      rule.material = t.required_string("material");
+      rule.face = t.choice("face", "", {"", "-x", "+x", "-y", "+y", "-z", "+z"});
+      t.finish();
+      f.rules.push_back(rule);
+    }
+  }
+  r.finish();
+  return f;
+}
+
+// The DOM angular-set spellings (solver/dom/angular_set.h parses the same rule; the mesh
+// module cannot call the solver, so the case reader checks the spelling itself).
+bool valid_quadrature_spelling(const std::string& q) {
+  auto number = [&](std::size_t from, std::size_t to, int& v) {
+    if (from >= to || to - from > 6) return false;
+    v = 0;
+    for (std::size_t i = from; i < to; ++i) {
+      if (q[i] < '0' || q[i] > '9') return false;
+      v = v * 10 + (q[i] - '0');
+    }
+    return true;
+  };
+  int a = 0, b = 0;
+  if (q.rfind("FVM", 0) == 0) {
+    const auto x = q.find('x', 3);
+    return x != std::string::npos && number(3, x, a) && number(x + 1, q.size(), b) && a >= 2 && a <= 64 &&
+           a % 2 == 0 && b >= 4 && b <= 256 && b % 4 == 0;
+  }
+  if (q.rfind("FDS", 0) == 0) return number(3, q.size(), a) && a >= 8 && a <= 10000;
+  if (q.rfind("S", 0) == 0) return number(1, q.size(), a) && a >= 2 && a <= 16 && a % 2 == 0;
+  if (q.rfind("T", 0) == 0) return number(1, q.size(), a) && a >= 1 && a <= 20;
+  return false;
+}
+
 SolverSettings read_solver(TableReader r) {
   SolverSettings s;
   s.where = r.where();
@@ -258,6 +331,13 @@ SolverSettings read_solver(TableReader r) {
   s.tolerance = r.in_range("tolerance", s.tolerance, 1e-14, 0.1);
   s.max_iterations = int(r.integer("max_iterations", s.max_iterations, 1, 1000000));
   s.quadrature = r.string("quadrature", s.quadrature);
+  if (!valid_quadrature_spelling(s.quadrature))
+    r.fail("quadrature", "'" + s.quadrature + "': expected S2..S16 (even), T1..T20, FVM<a>x<b> (a even 2..64, b a "
+                         "multiple of 4 up to 256) or FDS<n> (n 8..10000)");
+  s.scheme = r.choice("scheme", s.scheme, {"step", "exponential"});
+  s.sh_order = int(r.integer("sh_order", s.sh_order, 0, 8));
+  s.acceleration = r.choice("acceleration", s.acceleration, {"gmres", "none"});
+  s.krylov_restart = int(r.integer("krylov_restart", s.krylov_restart, 1, 1000));
   s.zone_size = r.positive("zone_size", s.zone_size);
   s.rays_per_zone = int(r.integer("rays_per_zone", s.rays_per_zone, 1, 100000000));
   s.seed = std::uint64_t(r.integer("seed", std::int64_t(s.seed), 0, INT64_MAX));
@@ -382,13 +462,14 @@ Case parse_case(const std::string& text, const fs::path& file, const std::vector
   each("camera", [&](TableReader t) { c.cameras.push_back(read_camera(std::move(t))); });
   each("sensor", [&](TableReader t) { c.sensors.push_back(read_sensor(std::move(t))); });
   if (r.has("medium")) c.medium = read_medium(r.table("medium"), c.folder);
+  if (r.has("fds")) c.fds = read_fds(r.table("fds"), c.folder, fname);
   if (r.has("solver")) c.solver = read_solver(r.table("solver"));
   c.output = r.has("output") ? read_output(r.table("output"), c.folder) : OutputSettings{};
   if (!r.has("output")) c.output.dir = c.folder / "out";
   r.finish();
 
   // ---- cross-checks ----------------------------------------------------------------------
-  bool has_enclosure = !c.enclosures.empty();
+  bool has_enclosure = !c.enclosures.empty() || !c.fds.smv.empty();  // [fds]: the FDS meshes
   for (const auto& g : c.geometry) has_enclosure = has_enclosure || g.role == GeometryFile::Role::Enclosure;
   if (!has_enclosure)
     r.fail("", "the case needs at least one [[enclosure]] box or a [[geometry]] with role = \"enclosure\"");
@@ -409,6 +490,15 @@ Case parse_case(const std::string& text, const fs::path& file, const std::vector
   for (const auto& b : c.obstructions) needs(b.material, b.where);
   for (const auto& g : c.geometry) needs(g.material, g.where);
   for (const auto& s : c.surfaces) needs(s.material, s.where);
+  if (!c.fds.smv.empty()) {
+    needs(c.fds.material, c.fds.where);
+    if (!c.fds.open_material.empty()) {
+      needs(c.fds.open_material, c.fds.where);
+      if (!c.materials[std::size_t(c.material_index(c.fds.open_material))].open)
+        r.fail("fds", "open_material '" + c.fds.open_material + "' must have open = true");
+    }
+    for (const auto& rule : c.fds.rules) needs(rule.material, rule.where);
+  }
   auto names = [](const auto& v) {
     std::pair<std::vector<std::string>, std::vector<SourceLocation>> out;
     for (const auto& e : v) out.first.push_back(e.name), out.second.push_back(e.where);

@@ -119,10 +119,17 @@ struct SootOpticsSettings {
 
 // [medium]
 struct MediumSettings {
-  enum class Type { None, Homogeneous, Grid };
+  enum class Type { None, Homogeneous, Grid, Fds };
   enum class Quantity { SootDensity, Extinction };
+  // What is read from an FDS run (type = "fds"); stored as soot density (SootDensity) or as
+  // extinction (the other three, converted: K = ln(10) D, K = C / S).
+  enum class FdsQuantity { SootDensity, Extinction, OpticalDensity, Visibility };
   Type type = Type::None;
   Quantity quantity = Quantity::SootDensity;
+  FdsQuantity fds_quantity = FdsQuantity::SootDensity;
+  double frame_step = 0;            // s, fds: every frame_step seconds instead of a list (0: off)
+  bool interpolate = false;         // fds: frames between output times interpolated linearly
+  double visibility_factor = 3;     // -, fds: C of S = C / K (FDS's VISIBILITY_FACTOR)
   double value = 0;                 // kg/m^3 (soot) or 1/m (extinction), homogeneous
   std::filesystem::path file;       // regular-grid field file (docs/file-formats.md)
   std::vector<double> frames;       // s, which stored frames to use; empty = all
@@ -141,10 +148,32 @@ struct SolverSettings {
   int spectral_bands = 16;          // number of bands over 380..780 nm in spectral mode
   double tolerance = 1e-6;          // -, relative residual of the transport solve
   int max_iterations = 500;
-  std::string quadrature = "S8";    // DOM: S4..S16, T3.., FVM
+  std::string quadrature = "S8";    // DOM angular set: S2..S16, T1..T20, FVM<a>x<b>, FDS<n>
+  std::string scheme = "exponential";  // DOM spatial scheme: step | exponential
+  int sh_order = 3;                 // DOM: SH order of the stored collided source (0..8)
+  std::string acceleration = "gmres";  // DOM: gmres | none (plain source iteration)
+  int krylov_restart = 30;          // DOM: GMRES restart length
   double zone_size = 0.5;           // m, target size of a gas zone
   int rays_per_zone = 2000;
   std::uint64_t seed = 1;
+  SourceLocation where;
+};
+
+// [fds]: an FDS run's geometry becomes the VST domain (mesh/fds/fds_case.h): every FDS mesh an
+// enclosure box, every OBST an obstruction (exact bounds from its grid indices), every OPEN
+// vent on the domain boundary an opening; rules give chosen obstructions (by OBST id) their
+// own material, on all faces or as a [[surface]] region on one face (e.g. a sign's face).
+struct FdsObstructionRule {
+  std::string obstruction;          // OBST id as in the .fds input / .smv
+  std::string material;
+  std::string face;                 // "" (all faces: the obstruction's material) or -x +x -y +y -z +z
+  SourceLocation where;
+};
+struct FdsSettings {
+  std::filesystem::path smv;        // the run's .smv; empty = no [fds] section
+  std::string material = "default"; // FDS walls (mesh bounds) and obstructions
+  std::string open_material;        // OPEN vents; "" = a built-in black opening "fds_open"
+  std::vector<FdsObstructionRule> rules;
   SourceLocation where;
 };
 
@@ -190,6 +219,7 @@ struct Case {
   std::vector<Material> materials;
   std::vector<Light> lights;
   MediumSettings medium;
+  FdsSettings fds;
   SolverSettings solver;
   std::vector<Camera> cameras;
   std::vector<Sensor> sensors;

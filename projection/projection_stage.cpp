@@ -19,6 +19,7 @@
 #include "projection/render.h"
 #include "projection/sampling.h"
 #include "projection/sensors.h"
+#include "projection/sign_history.h"
 #include "projection/surfaces.h"
 #include "projection/tone_map.h"
 #include "solver/direct/medium_optics.h"
@@ -109,7 +110,9 @@ Json sign_json(const SignVerdict& v, const FrameRef& f) {
                  .set("S_m", v.jin.s)
                  .set("distance_m", v.jin.distance)
                  .set("within_S", v.jin.within)
-                 .set("line_of_sight_clear", v.jin.line_of_sight_clear);
+                 .set("line_of_sight_clear", v.jin.line_of_sight_clear)
+                 .set("K_local_per_m", v.jin.k_local)
+                 .set("fds_visibility_m", v.jin.s_fds);
   return Json::object()
       .set("sign", v.sign)
       .set("camera", v.camera)
@@ -140,6 +143,9 @@ ProjectionReport run_projection_stage(const Case& c, const mesh::MeshFile& file,
                                       const std::optional<double>& frame_filter, const ProjectionOptions& options) {
   const auto t_start = Clock::now();
   ProjectionReport report;
+  SignCriteria sign_criteria = options.criteria;
+  sign_criteria.fds_visibility_factor = c.medium.visibility_factor;
+  std::vector<SignHistoryRow> history;
   const optics::BandSet bands = optics::BandSet::from_settings(c.solver);
   const bool photometric = bands.photometric();
 
@@ -249,8 +255,10 @@ ProjectionReport run_projection_stage(const Case& c, const mesh::MeshFile& file,
                      .set("tet_steps_per_second", r.seconds > 0 ? static_cast<double>(r.tet_steps) / r.seconds : 0.0));
       for (std::size_t k = 0; k < signs.size(); ++k) {
         const JinEstimate jin =
-            jin_estimate(signs[k], cam.settings().position, camera_tets[ci], walker, medium, bands, options.criteria);
-        jsigns.push(sign_json(sign_verdict(signs[k], cam, r.coverage[k], y, jin, options.criteria), f));
+            jin_estimate(signs[k], cam.settings().position, camera_tets[ci], walker, medium, bands, sign_criteria);
+        const SignVerdict v = sign_verdict(signs[k], cam, r.coverage[k], y, jin, sign_criteria);
+        jsigns.push(sign_json(v, f));
+        history.push_back({v.sign, v.camera, int(f.index), f.time, v});
         ++report.signs;
       }
     }
@@ -289,12 +297,14 @@ ProjectionReport run_projection_stage(const Case& c, const mesh::MeshFile& file,
       }
   }
 
-  const SignCriteria& k = options.criteria;
+  const SignCriteria& k = sign_criteria;
   Json criteria = Json::object()
                       .set("min_safety_luminance_cd_m2", k.min_safety_luminance)
                       .set("threshold_contrast", k.threshold_contrast)
                       .set("jin_C_emitting", k.jin_emitting)
-                      .set("jin_C_reflecting", k.jin_reflecting);
+                      .set("jin_C_reflecting", k.jin_reflecting)
+                      .set("fds_visibility_factor", k.fds_visibility_factor)
+                      .set("fds_max_visibility_m", k.fds_max_visibility);
   Json notes = Json::array();
   for (const std::string& n : report.notes) notes.push(n);
   report.total_seconds = since(t_start);
@@ -322,6 +332,10 @@ ProjectionReport run_projection_stage(const Case& c, const mesh::MeshFile& file,
                                          .set("rays_per_second", report.render_seconds > 0 ? report.rays / report.render_seconds : 0.0)
                                          .set("tet_steps_per_second",
                                               report.render_seconds > 0 ? report.tet_steps / report.render_seconds : 0.0));
+  if (!history.empty()) {
+    write_text_atomically(staging.path("signs.csv"), sign_history_csv(history));
+    write_text_atomically(staging.path("signs.svg"), sign_history_svg(history, sign_criteria));
+  }
   write_text_atomically(staging.path("metrics.json"), metrics.dump());
   report.files = staging.commit();
   return report;

@@ -50,6 +50,7 @@ std::vector<SignInfo> find_signs(const Case& c, const SurfaceShading& surfaces, 
 JinEstimate jin_estimate(const SignInfo& sign, const glm::dvec3& eye, std::int32_t eye_tet, const mesh::TetWalker& walker,
                          const direct::MediumOptics& medium, const optics::BandSet& bands, const SignCriteria& criteria) {
   JinEstimate j;
+  j.s_fds = criteria.fds_max_visibility;
   j.c = sign.emitting ? criteria.jin_emitting : criteria.jin_reflecting;
   const glm::dvec3 to = sign.centre - eye;
   j.distance = glm::length(to);
@@ -75,6 +76,13 @@ JinEstimate jin_estimate(const SignInfo& sign, const glm::dvec3& eye, std::int32
     k += weight * (walked > 0 ? tau[static_cast<std::size_t>(b)] / walked : 0.0);
   }
   j.k_mean = wsum > 0 ? k / wsum : 0.0;
+  double kl = 0;
+  if (!medium.is_vacuum() && eye_tet >= 0)
+    for (int b = 0; b < nb; ++b)
+      kl += (bands.photometric() ? bands[b].luminance_weight : 1.0) * medium.extinction(eye_tet, b);
+  j.k_local = wsum > 0 ? kl / wsum : 0.0;
+  j.s_fds = j.k_local > 0 ? std::min(criteria.fds_max_visibility, criteria.fds_visibility_factor / j.k_local)
+                          : criteria.fds_max_visibility;
   j.s = j.k_mean > 0 ? j.c / j.k_mean : std::numeric_limits<double>::infinity();
   j.within = j.distance <= j.s;
   return j;

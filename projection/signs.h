@@ -50,6 +50,11 @@ struct SignCriteria {
   double threshold_contrast = 0.05;   // -, delta_c (Jin 1978: 0.01..0.05)
   double jin_emitting = 8.0;          // -, C for light-emitting signs (Jin)
   double jin_reflecting = 3.0;        // -, C for reflecting signs (Jin)
+  // FDS's own VISIBILITY output at the observer, S = min(S_max, C / K_local), K_local the
+  // extinction where the eye is (FDS User's Guide, "Visibility and Obscuration"); shown beside
+  // each verdict so the user sees where the point rule and the rendered view disagree.
+  double fds_visibility_factor = 3.0; // -, FDS VISIBILITY_FACTOR ([medium] visibility_factor)
+  double fds_max_visibility = 30.0;   // m, FDS MAXIMUM_VISIBILITY
 };
 
 struct SignInfo {
@@ -71,6 +76,8 @@ struct JinEstimate {
   double distance = 0;      // m, eye to sign centre
   bool within = false;      // distance <= S
   bool line_of_sight_clear = true;
+  double k_local = 0;       // 1/m, luminance-weighted extinction of the tet holding the eye
+  double s_fds = 0;         // m, FDS's VISIBILITY at the eye: min(S_max, C_fds / k_local)
 };
 
 JinEstimate jin_estimate(const SignInfo& sign, const glm::dvec3& eye, std::int32_t eye_tet, const mesh::TetWalker& walker,

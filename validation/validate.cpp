@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "mesh/case_reader.h"
+#include "mesh/stage/mesh_stage.h"
 
 namespace vst::validation {
 namespace fs = std::filesystem;
@@ -77,7 +78,7 @@ std::vector<Row> run_manifest(const fs::path& manifest, const std::vector<std::s
       std::stringstream ss(setting);
       for (std::string o; std::getline(ss, o, ' ');)
         if (!o.empty()) overrides.push_back(o);
-      const Case c = load_case(case_file, overrides);
+      const Case c = mesh::load_stage_case(case_file, overrides);
       const auto t0 = std::chrono::steady_clock::now();
       const Evaluation ev = it->second(c);
       Row r;

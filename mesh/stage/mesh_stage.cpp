@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <glm/geometric.hpp>
 #include <sstream>
 
@@ -13,6 +14,7 @@
 #include "mesh/geometry/boundary.h"
 #include "mesh/geometry/tetrahedralise.h"
 #include "mesh/atomic_file.h"
+#include "mesh/fds/fds_case.h"
 #include "mesh/io/grid_file.h"
 
 namespace vst::mesh {
@@ -84,30 +86,57 @@ GridField select_frames(GridField g, const std::vector<double>& wanted, const So
 
 }  // namespace
 
+Case load_stage_case(const fs::path& file, const std::vector<std::string>& overrides, std::vector<std::string>* notes) {
+  Case c = load_case(file, overrides);
+  fds::resolve_fds_case(c, notes);
+  return c;
+}
+
 MeshFile build_mesh(const Case& c, ProgressSink* progress) {
   const auto t_start = Clock::now();
   MeshFile out;
   std::vector<std::string> left_out;
   for (const auto& m : c.materials) out.material_names.push_back(m.name);
 
-  // Step 1: the medium, first, because it steers refinement.
-  GridField grid;
-  std::unique_ptr<FieldRangeQuery> range;
+  // Step 1: the medium, first, because it steers refinement. A grid file is one field; an FDS
+  // run gives one per FDS mesh (the meshes do not overlap, so the tet averages add up).
+  std::vector<GridField> grids;
+  std::vector<std::unique_ptr<FieldRangeQuery>> ranges;
   RefineTest refine;
   const MeshSettings& ms = c.mesh;
   MeshSettings mesh_settings = c.mesh;  // what TetGen gets (the medium may tighten it)
-  if (c.medium.type == MediumSettings::Type::Grid) {
-    grid = select_frames(read_grid_file(c.medium.file), c.medium.frames, c.medium.where);
-    range = std::make_unique<FieldRangeQuery>(grid);
-    const FieldRangeQuery* q = range.get();
+  if (c.medium.type == MediumSettings::Type::Grid)
+    grids.push_back(select_frames(read_grid_file(c.medium.file), c.medium.frames, c.medium.where));
+  if (c.medium.type == MediumSettings::Type::Fds) {
+    std::vector<std::string> notes;
+    grids = fds::fds_medium_fields(c, &notes);
+    for (const auto& n : notes) spdlog::info("mesh: medium from {}", n);
+    for (std::size_t i = 1; i < grids.size(); ++i)
+      if (grids[i].times != grids[0].times)
+        throw Error(ErrorCategory::InputFile, "the FDS meshes' outputs have different times", {c.medium.file.string()});
+  }
+  if (!grids.empty()) {
+    double smallest = std::numeric_limits<double>::infinity();
+    for (const GridField& g : grids) {
+      ranges.push_back(std::make_unique<FieldRangeQuery>(g));
+      smallest = std::min(smallest, ranges.back()->smallest_cell_edge());
+    }
     // Refining below the CFD cell size adds nothing: the field is constant per cell there.
-    const double h_floor = std::max(ms.min_edge, 0.5 * q->smallest_cell_edge());
-    refine = [&c, q, h_floor, ms](const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& cc, const glm::dvec3& d) {
+    const double h_floor = std::max(ms.min_edge, 0.5 * smallest);
+    const auto* qs = &ranges;
+    refine = [&c, qs, h_floor, ms](const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& cc, const glm::dvec3& d) {
       const double h = longest_edge(a, b, cc, d);
       if (h <= h_floor) return false;
       const glm::dvec3 lo = glm::min(glm::min(a, b), glm::min(cc, d)), hi = glm::max(glm::max(a, b), glm::max(cc, d));
-      const auto r = q->range(lo, hi);
-      const double k_max = nominal_extinction(c, r[1]), k_min = nominal_extinction(c, r[0]);
+      double v_max = 0, v_min = std::numeric_limits<double>::infinity();
+      for (const auto& q : *qs) {
+        const auto r = q->range(lo, hi);
+        if (r[0] == 0 && r[1] == 0) continue;  // misses this grid (or all solid)
+        v_max = std::max(v_max, r[1]);
+        v_min = std::min(v_min, r[0]);
+      }
+      if (!(v_min <= v_max)) return false;
+      const double k_max = nominal_extinction(c, v_max), k_min = nominal_extinction(c, v_min);
       return k_max * h > ms.max_cell_tau || (k_max - k_min) * h > ms.max_tau_jump;
     };
   } else if (c.medium.type == MediumSettings::Type::Homogeneous) {
@@ -127,7 +156,7 @@ MeshFile build_mesh(const Case& c, ProgressSink* progress) {
       left_out.push_back("optical-thickness refinement: the homogeneous medium is optically thin on the clear-air mesh");
     }
     left_out.push_back("medium mapping: the medium is homogeneous (one constant value per tet)");
-  } else {
+  } else if (grids.empty()) {
     left_out.push_back("medium: none given; no optical-thickness refinement, no medium frames");
   }
 
@@ -154,17 +183,29 @@ MeshFile build_mesh(const Case& c, ProgressSink* progress) {
   if (c.medium.type == MediumSettings::Type::Homogeneous) {
     out.medium_times = {0.0};
     out.medium_frames = {std::vector<double>(out.mesh.num_tets(), c.medium.value)};
-  } else if (c.medium.type == MediumSettings::Type::Grid) {
-    ProgressStep step(progress, "medium mapping (exact tet-cell overlap)", grid.frames.size());
-    MappingReport report;
-    out.medium_frames = map_field_to_tets(out.mesh, grid, &report);
-    out.medium_times = grid.times;
+  } else if (!grids.empty()) {
+    ProgressStep step(progress, "medium mapping (exact tet-cell overlap)", grids[0].frames.size());
+    double integral_error = 0;
+    for (std::size_t gi = 0; gi < grids.size(); ++gi) {
+      MappingReport report;
+      std::vector<std::vector<double>> frames = map_field_to_tets(out.mesh, grids[gi], &report);
+      integral_error = std::max(integral_error, report.integral_rel_error);
+      if (gi == 0) {
+        out.medium_frames = std::move(frames);
+      } else {
+        for (std::size_t f = 0; f < frames.size(); ++f)
+          for (std::size_t t = 0; t < frames[f].size(); ++t) out.medium_frames[f][t] += frames[f][t];
+      }
+      // With one grid, tets outside it are clear air; with several, each tet lies partly
+      // outside most of them by construction, so only the single-grid case warns.
+      if (grids.size() == 1 && report.tets_partly_outside > 0)
+        spdlog::warn("{} tets lie partly outside the medium grid (up to {:.1f} % of a tet's volume); that part counts "
+                     "as clear air", report.tets_partly_outside, 100 * report.max_uncovered_fraction);
+    }
+    out.medium_times = grids[0].times;
     std::ostringstream s;
-    s << report.integral_rel_error;
+    s << integral_error;
     out.provenance["medium_mapping_integral_rel_error"] = s.str();
-    if (report.tets_partly_outside > 0)
-      spdlog::warn("{} tets lie partly outside the medium grid (up to {:.1f} % of a tet's volume); that part counts as "
-                   "clear air", report.tets_partly_outside, 100 * report.max_uncovered_fraction);
   }
   out.stats.seconds_medium = seconds_since(t0);
 

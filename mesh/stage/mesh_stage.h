@@ -10,6 +10,11 @@
 
 namespace vst::mesh {
 
+// The case as every stage sees it: load_case, then the [fds] geometry expanded into boxes and
+// regions (mesh/fds/fds_case.h). What the expansion left out goes to `notes`.
+Case load_stage_case(const std::filesystem::path& file, const std::vector<std::string>& overrides = {},
+                     std::vector<std::string>* notes = nullptr);
+
 // Builds the tetrahedral domain with its patches and per-tet medium frames. Records in
 // MeshFile::provenance what it did and what it left out for this scene.
 MeshFile build_mesh(const Case& c, ProgressSink* progress = nullptr);

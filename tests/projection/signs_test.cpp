@@ -70,6 +70,10 @@ TEST(Signs, JinEstimateIsCOverKInHomogeneousSmoke) {
   EXPECT_NEAR(v.jin.distance, 3.5, 1e-12);
   EXPECT_TRUE(v.jin.within);
   EXPECT_TRUE(v.jin.line_of_sight_clear);
+  // FDS's point rule at the eye: S = min(30 m, 3 / K) (FDS's VISIBILITY output).
+  EXPECT_NEAR(v.jin.k_local, K, 1e-12);
+  EXPECT_NEAR(v.jin.s_fds, 3.0 / K, 1e-10);
+  EXPECT_NEAR(verdict_of(make_sign_scene(0.05, 100)).jin.s_fds, 30.0, 1e-12);  // 3 / 0.05 = 60 m, capped
 
   // Per-band extinction: the luminance-weighted mean (BT.709 weights), and a reflecting sign.
   const optics::BandSet bands = optics::BandSet::rgb();

@@ -1,0 +1,110 @@
+#include "projection/sign_history.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <map>
+#include <sstream>
+
+namespace vst::projection {
+
+namespace {
+
+std::string num(double v) {
+  if (!std::isfinite(v)) return std::isnan(v) ? "nan" : "inf";
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", v);
+  return b;
+}
+
+std::string escape(const std::string& s) {
+  std::string o;
+  for (char c : s) o += c == '<' ? std::string("&lt;") : c == '>' ? std::string("&gt;") : c == '&' ? std::string("&amp;") : std::string(1, c);
+  return o;
+}
+
+}  // namespace
+
+std::string sign_history_csv(const std::vector<SignHistoryRow>& rows) {
+  std::ostringstream s;
+  s << "sign,camera,frame,time_s,visible,legible,contrast,L_face,L_surround,distance_m,jin_S_m,fds_visibility_m\n";
+  for (const auto& r : rows) {
+    const SignVerdict& v = r.verdict;
+    s << '"' << r.sign << "\",\"" << r.camera << "\"," << r.frame << ',' << num(r.time) << ',' << v.visible << ','
+      << v.legible << ',' << num(v.contrast) << ',' << num(v.l_face) << ',' << num(v.l_surround) << ','
+      << num(v.jin.distance) << ',' << num(v.jin.s) << ',' << num(v.jin.s_fds) << '\n';
+  }
+  return s.str();
+}
+
+std::string sign_history_svg(const std::vector<SignHistoryRow>& rows, const SignCriteria& criteria) {
+  // Panels in first-seen order of (sign, camera).
+  std::vector<std::pair<std::string, std::string>> keys;
+  std::map<std::pair<std::string, std::string>, std::vector<const SignHistoryRow*>> by_key;
+  for (const auto& r : rows) {
+    const auto k = std::make_pair(r.sign, r.camera);
+    if (!by_key.count(k)) keys.push_back(k);
+    by_key[k].push_back(&r);
+  }
+  const double W = 640, H = 220, margin = 50, panel_h = 2 * H + 30;
+  std::ostringstream s;
+  s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << panel_h * double(keys.size()) + 10
+    << "\" font-family=\"sans-serif\" font-size=\"11\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  double t_lo = std::numeric_limits<double>::infinity(), t_hi = -t_lo;
+  for (const auto& r : rows) t_lo = std::min(t_lo, r.time), t_hi = std::max(t_hi, r.time);
+  if (!(t_hi > t_lo)) t_hi = t_lo + 1;
+  auto X = [&](double t) { return margin + (W - 2 * margin) * (t - t_lo) / (t_hi - t_lo); };
+  for (std::size_t p = 0; p < keys.size(); ++p) {
+    const auto& pts = by_key[keys[p]];
+    const double y0 = double(p) * panel_h;
+    // Upper plot: contrast, log10 from 1e-3 to 1e3, threshold line.
+    auto Yc = [&](double c) {
+      const double l = std::clamp(std::log10(std::max(std::abs(c), 1e-3)), -3.0, 3.0);
+      return y0 + 20 + (H - 40) * (3 - l) / 6;
+    };
+    s << "<text x=\"" << margin << "\" y=\"" << y0 + 14 << "\" font-weight=\"bold\">" << escape(keys[p].first)
+      << " seen from " << escape(keys[p].second) << ": luminance contrast |C| (log scale)</text>\n";
+    s << "<rect x=\"" << margin << "\" y=\"" << y0 + 20 << "\" width=\"" << W - 2 * margin << "\" height=\"" << H - 40
+      << "\" fill=\"none\" stroke=\"#888\"/>\n";
+    for (int e = -3; e <= 3; ++e)
+      s << "<text x=\"" << margin - 5 << "\" y=\"" << Yc(std::pow(10.0, e)) + 4 << "\" text-anchor=\"end\">1e" << e
+        << "</text>\n";
+    s << "<line x1=\"" << margin << "\" x2=\"" << W - margin << "\" y1=\"" << Yc(criteria.threshold_contrast) << "\" y2=\""
+      << Yc(criteria.threshold_contrast) << "\" stroke=\"red\" stroke-dasharray=\"4 3\"/>\n";
+    s << "<polyline fill=\"none\" stroke=\"black\" points=\"";
+    for (const auto* r : pts) s << X(r->time) << ',' << Yc(r->verdict.contrast) << ' ';
+    s << "\"/>\n";
+    for (const auto* r : pts)
+      s << "<circle cx=\"" << X(r->time) << "\" cy=\"" << Yc(r->verdict.contrast) << "\" r=\"4\" fill=\""
+        << (r->verdict.legible ? "green" : r->verdict.visible ? "orange" : "red") << "\"/>\n";
+    // Lower plot: distances (m), 0 .. max.
+    double d_hi = 1;
+    for (const auto* r : pts)
+      for (double d : {r->verdict.jin.distance, r->verdict.jin.s, r->verdict.jin.s_fds})
+        if (std::isfinite(d)) d_hi = std::max(d_hi, d);
+    d_hi = std::min(d_hi, 3 * std::max(1.0, pts.front()->verdict.jin.distance));
+    const double y1 = y0 + H + 10;
+    auto Yd = [&](double d) { return y1 + 20 + (H - 40) * (1 - std::clamp(std::isfinite(d) ? d : d_hi, 0.0, d_hi) / d_hi); };
+    s << "<text x=\"" << margin << "\" y=\"" << y1 + 14 << "\">distance to the sign (black), Jin's S = C/K along the "
+      << "sight line (blue), FDS VISIBILITY at the eye (purple), m; 0 .. " << num(d_hi) << "</text>\n";
+    s << "<rect x=\"" << margin << "\" y=\"" << y1 + 20 << "\" width=\"" << W - 2 * margin << "\" height=\"" << H - 40
+      << "\" fill=\"none\" stroke=\"#888\"/>\n";
+    const std::pair<const char*, int> series[] = {{"black", 0}, {"blue", 1}, {"purple", 2}};
+    for (const auto& [colour, which] : series) {
+      s << "<polyline fill=\"none\" stroke=\"" << colour << "\" points=\"";
+      for (const auto* r : pts) {
+        const double d = which == 0 ? r->verdict.jin.distance : which == 1 ? r->verdict.jin.s : r->verdict.jin.s_fds;
+        s << X(r->time) << ',' << Yd(d) << ' ';
+      }
+      s << "\"/>\n";
+    }
+    for (const auto* r : pts)
+      s << "<text x=\"" << X(r->time) << "\" y=\"" << y1 + H - 5 << "\" text-anchor=\"middle\">" << num(r->time)
+        << " s</text>\n";
+  }
+  s << "</svg>\n";
+  return s.str();
+}
+
+}  // namespace vst::projection

@@ -1,0 +1,34 @@
+#pragma once
+// The sign verdicts of a time series, for the user who asks "until when can the exit sign be
+// seen": signs.csv (one row per sign, camera and frame) and signs.svg (contrast and the
+// visibility distances against time, one panel per sign and camera).
+//
+// | column            | unit   | meaning                                                        |
+// |-------------------|--------|----------------------------------------------------------------|
+// | time_s            | s      | frame time                                                     |
+// | visible, legible  | 0/1    | the rendered verdicts (signs.h)                                 |
+// | contrast          | -      | (L_face - L_surround) / L_surround of the rendered sign         |
+// | L_face, L_surround| cd/m^2 | mean luminance of the sign face and of the ring around it      |
+// | distance_m        | m      | eye to sign centre                                             |
+// | jin_S_m           | m      | Jin's visibility C / K_mean along the sight line               |
+// | fds_visibility_m  | m      | FDS's VISIBILITY at the eye, min(S_max, C_fds / K_local)       |
+#include <string>
+#include <vector>
+
+#include "projection/signs.h"
+
+namespace vst::projection {
+
+struct SignHistoryRow {
+  std::string sign, camera;
+  int frame = 0;
+  double time = 0;
+  SignVerdict verdict;
+};
+
+std::string sign_history_csv(const std::vector<SignHistoryRow>& rows);
+// An SVG plot: per sign and camera, the contrast (log scale) with the threshold line and the
+// visible/legible marks, and below it distance, Jin's S and FDS's S against time.
+std::string sign_history_svg(const std::vector<SignHistoryRow>& rows, const SignCriteria& criteria);
+
+}  // namespace vst::projection
