@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "app/progress_bar.h"
+#include "app/resource_check.h"
 #include "mesh/case.h"
 #include "mesh/error.h"
 #include "mesh/fds/fds_case.h"
@@ -38,6 +39,7 @@ int cmd_check(const Options& o) {
   std::vector<std::string> notes;
   const Case c = mesh::load_stage_case(o.case_file, o.overrides, &notes);
   for (const auto& n : notes) std::printf("fds geometry: %s\n", n.c_str());
+  check_resources(c);
   // Every file the case names is opened and checked, so a run never fails hours in.
   for (const auto& g : c.geometry) {
     std::vector<glm::dvec3> p;
@@ -74,6 +76,7 @@ int cmd_check(const Options& o) {
 
 int cmd_mesh(const Options& o) {
   const Case c = mesh::load_stage_case(o.case_file, o.overrides);
+  check_resources(c);
   const fs::path out = output_dir(o, c);
   check_overwrite(o, c, out / "mesh.h5");
   ConsoleProgress progress(o.quiet);
@@ -95,6 +98,7 @@ mesh::MeshFile read_stage_mesh(const Case& c, const fs::path& out) {
 
 int cmd_solve(const Options& o) {
   const Case c = mesh::load_stage_case(o.case_file, o.overrides);
+  check_resources(c);
   const fs::path out = output_dir(o, c);
   const mesh::MeshFile m = read_stage_mesh(c, out);
   check_overwrite(o, c, out / "solution.h5");
@@ -153,6 +157,7 @@ int project(const Options& o, const Case& c, const mesh::MeshFile& m, const solv
 
 int cmd_project(const Options& o) {
   const Case c = mesh::load_stage_case(o.case_file, o.overrides);
+  check_resources(c);
   const fs::path out = output_dir(o, c);
   const mesh::MeshFile m = read_stage_mesh(c, out);
   check_overwrite(o, c, out / "metrics.json");
@@ -162,6 +167,7 @@ int cmd_project(const Options& o) {
 
 int cmd_run(const Options& o) {
   const Case c = mesh::load_stage_case(o.case_file, o.overrides);
+  check_resources(c);
   const fs::path out = output_dir(o, c);
   // Refuse up front, before any stage runs, if a result would be replaced without --overwrite.
   check_overwrite(o, c, out / "mesh.h5");
