@@ -63,12 +63,31 @@ Evaluation sensor_point_light(const Case& c) {
 
 Evaluation view_emitting_wall(const Case& c);   // projection_cases.cpp
 Evaluation view_single_scatter(const Case& c);  // projection_cases.cpp
+Evaluation zone_view_factor_eval(const Case& c);             // zone_cases.cpp
+Evaluation zone_fds_radiation_box_eval(const Case& c);       // zone_cases.cpp
+Evaluation zone_isothermal_enclosure_eval(const Case& c);    // zone_cases.cpp
+Evaluation zone_black_cube_centre_flux_eval(const Case& c);  // zone_cases.cpp
+Evaluation dom_plane_layer_eval(const Case& c);              // dom_cases.cpp
+Evaluation dom_black_box_gas_eval(const Case& c);            // dom_cases.cpp
+Evaluation dom_radiation_box_eval(const Case& c);            // dom_cases.cpp
 
 const std::map<std::string, Evaluator>& evaluators() {
   static const std::map<std::string, Evaluator> registry = {
       {"sensor_point_light", sensor_point_light},
       {"view_emitting_wall", view_emitting_wall},
       {"view_single_scatter", view_single_scatter},
+// Build trees made with -DVST_SKIP_METHODS leave a method's cases out (solver/CMakeLists.txt).
+#if !VST_SKIP_ZONE
+      {"zone_view_factor", zone_view_factor_eval},
+      {"zone_fds_radiation_box", zone_fds_radiation_box_eval},
+      {"zone_isothermal_enclosure", zone_isothermal_enclosure_eval},
+      {"zone_black_cube_centre_flux", zone_black_cube_centre_flux_eval},
+#endif
+#if !VST_SKIP_DOM
+      {"dom_plane_layer", dom_plane_layer_eval},
+      {"dom_black_box_gas", dom_black_box_gas_eval},
+      {"dom_radiation_box", dom_radiation_box_eval},
+#endif
   };
   return registry;
 }

@@ -41,6 +41,24 @@ struct ValidationScene {
   const projection::SurfaceShading surfaces;
 };
 
+// Area-weighted mean over the patches of [[surface]] region `name` of a per-patch value
+// (single band: values[patch]); vst::Error(CaseFile) if the region is unknown or holds no patch.
+inline double region_mean(const Case& c, const mesh::MeshFile& file, const std::vector<double>& values,
+                          const std::string& name) {
+  int region = -1;
+  for (std::size_t i = 0; i < c.surfaces.size(); ++i)
+    if (c.surfaces[i].name == name) region = int(i);
+  if (region < 0) throw Error(ErrorCategory::CaseFile, "the case has no [[surface]] named '" + name + "'", {c.file.string()});
+  double vA = 0, A = 0;
+  for (std::size_t p = 0; p < file.mesh.patches.size(); ++p)
+    if (file.mesh.patches[p].region == region) {
+      vA += values[p] * file.mesh.patches[p].area;
+      A += file.mesh.patches[p].area;
+    }
+  if (A <= 0) throw Error(ErrorCategory::CaseFile, "[[surface]] '" + name + "' holds no patch", {c.file.string()});
+  return vA / A;
+}
+
 // Extinction K (1/m) of a homogeneous (or absent) medium, independent of VST's optics code:
 // the reference side of the comparisons.
 inline double homogeneous_extinction(const Case& c) {

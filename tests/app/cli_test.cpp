@@ -178,10 +178,14 @@ resolution = [6, 3]
 )");
   const CliRun r = run_vst("run -q " + (d / "case.toml").string());
   ASSERT_EQ(r.status, 0) << r.output;
-  for (const char* f : {"mesh.h5", "metrics.json", "images/view_f0000.exr", "images/view_f0000.png",
-                        "images/view_f0000_false.png", "sensors/floor_f0000.csv"})
+  for (const char* f : {"mesh.h5", "solution.h5", "solution.xdmf", "metrics.json", "images/view_f0000.exr",
+                        "images/view_f0000.png", "images/view_f0000_false.png", "sensors/floor_f0000.csv"})
     EXPECT_TRUE(fs::exists(d / "out" / f)) << f;
-  EXPECT_NE(r.output.find("direct light only"), std::string::npos) << r.output;  // says what it left out
+  // The default solver (zone) ran and says what it did and what the scene did not need.
+  EXPECT_NE(r.output.find("solve zone frame"), std::string::npos) << r.output;
+  std::ifstream metrics(d / "out" / "metrics.json");
+  const std::string m((std::istreambuf_iterator<char>(metrics)), std::istreambuf_iterator<char>());
+  EXPECT_NE(m.find("\"solution\": \"zone\""), std::string::npos) << m.substr(0, 400);
   // A second run refuses before it starts, so neither mesh.h5 nor the images change.
   const auto before = fs::last_write_time(d / "out" / "mesh.h5");
   const CliRun again = run_vst("run -q " + (d / "case.toml").string());

@@ -6,3 +6,9 @@ set_tests_properties(validate_manifest PROPERTIES LABELS validation TIMEOUT 900)
 # SIGKILL at many moments of a run: outputs complete or absent (issue 9).
 vst_test(kill_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/kill_test.cpp LIBS vst_mesh_io PkgConfig::OIIO LABELS regression)
 add_dependencies(kill_test vst)
+# Identical results for 1 and 2 threads and across runs: mesh, solve, project (issue 9).
+vst_test(determinism_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/determinism_test.cpp
+         LIBS vst_solver_frame vst_mesh_io PkgConfig::OIIO LABELS regression)
+add_dependencies(determinism_test vst)
+vst_test(resource_check_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/resource_check_test.cpp
+         ${PROJECT_SOURCE_DIR}/app/resource_check.cpp LIBS vst_mesh_core LABELS unit)

@@ -102,7 +102,11 @@ TEST(Stage, CameraFilterAndOutputSwitches) {
 TEST(Stage, NumericalFailureNamesThePixelAndWritesNothing) {
   testing::BoxScene s = scene();
   solver::Solution sol(3, s.file.mesh.patches.size(), s.file.mesh.num_tets(), 0, {0.0}, "test");
-  std::fill(sol.frames[0].tet_source.begin(), sol.frames[0].tet_source.end(), -5.0);  // negative radiance
+  // Finite stored values that overflow in the projection (pi L / rho of the wall's collided
+  // irradiance): the radiance becomes infinite in the gather, where the guard must catch it.
+  // (Negative stored sources are clamped there: a truncated SH series may dip below zero.)
+  s.c.materials[0].reflectance = Rgb(0.5);
+  std::fill(sol.frames[0].patch_radiance.begin(), sol.frames[0].patch_radiance.end(), 1e308);
   const fs::path out = fresh_dir("fail");
   try {
     run_projection_stage(s.c, s.file, &sol, out, nullptr);

@@ -1,0 +1,218 @@
+// Evaluators for the discrete-ordinates comparisons of validation/manifest.toml. Each meshes the
+// case (mesh::build_mesh), builds frame 0's transport problem (solver::FrameProblem) and runs
+// solve_dom with the case's [solver] keys; materials named "mirror..." become specular
+// symmetry planes (DomSettings::mirror_materials). The reference side is computed here from
+// the case's geometry and temperatures with formulas independent of VST's solver code.
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include <glm/geometric.hpp>
+
+#include "mesh/error.h"
+#include "mesh/stage/mesh_stage.h"
+#include "solver/dom/dom_solver.h"
+#include "solver/optics/quadrature.h"
+#include "solver/stage/frame_problem.h"
+#include "validation/scene.h"
+#include "validation/validate.h"
+
+namespace vst::validation {
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kSigma = 5.670374419e-8;  // W m^-2 K^-4 (CODATA 2018)
+
+struct DomRun {
+  explicit DomRun(const Case& c) : file(mesh::build_mesh(c)), fp(c, file, 0), result(run(c)) {}
+  transport::TransportResult run(const Case& c) const {
+    if (c.solver.bands != "grey")
+      throw Error(ErrorCategory::CaseFile, "DOM comparisons run in the grey thermal band set", {c.file.string()});
+    dom::DomSettings s = dom::dom_settings(c.solver);
+    for (std::size_t i = 0; i < file.material_names.size(); ++i)
+      if (file.material_names[i].rfind("mirror", 0) == 0) s.mirror_materials.push_back(int(i));
+    return dom::solve_dom(fp.problem, s);
+  }
+  // Area-weighted mean collided irradiance E_c (W/m^2) of the patches of [[surface]] `name`.
+  double region_irradiance(const Case& c, const std::string& name) const {
+    return region_mean(c, file, result.frame.patch_irradiance, name);
+  }
+  static int region_index(const Case& c, const std::string& name) {
+    for (std::size_t i = 0; i < c.surfaces.size(); ++i)
+      if (c.surfaces[i].name == name) return int(i);
+    throw Error(ErrorCategory::CaseFile, "the case has no [[surface]] named '" + name + "'", {c.file.string()});
+  }
+  std::string note() const {
+    std::string s = std::to_string(file.mesh.num_tets()) + " tets";
+    for (const auto& [k, v] : result.metrics)
+      if (k == "angles" || k == "sweeps" || k == "cycles_broken") s += ", " + std::to_string(long(v)) + " " + k;
+    char buf[96];
+    std::snprintf(buf, sizeof buf, ", balance %.1e", result.balance.rel_error);
+    return s + buf;
+  }
+  const mesh::MeshFile file;
+  const solver::FrameProblem fp;
+  const transport::TransportResult result;
+};
+
+const Box& single_enclosure(const Case& c) {
+  if (c.enclosures.size() != 1 || !c.obstructions.empty() || !c.geometry.empty())
+    throw Error(ErrorCategory::CaseFile, "this comparison needs one [[enclosure]] box and nothing else", {c.file.string()});
+  return c.enclosures[0];
+}
+
+// Absorption coefficient of a non-scattering homogeneous grey gas.
+double absorbing_kappa(const Case& c) {
+  if (c.medium.albedo != 0)
+    throw Error(ErrorCategory::CaseFile, "this comparison needs a non-scattering gas (albedo 0)", {c.file.string()});
+  return homogeneous_extinction(c);
+}
+
+// E_3(x) = (e^-x (1 - x) + x^2 E_1(x)) / 2 (Abramowitz & Stegun 5.1.14), E_1(x) = -Ei(-x).
+double expint3(double x) {
+  if (x <= 0) return 0.5;
+  return 0.5 * (std::exp(-x) * (1 - x) + x * x * -std::expint(-x));
+}
+
+// Points (Gauss 4 x 4 per axis) of a [[surface]] rectangle, its plane axis and inward normal.
+struct Rect {
+  std::vector<glm::dvec3> points;
+  glm::dvec3 inward{0};
+};
+Rect rect_points(const Case& c, const SurfaceRegion& s) {
+  const Box& box = single_enclosure(c);
+  int axis = -1;
+  for (int a = 0; a < 3; ++a)
+    if (s.lo[a] == s.hi[a]) axis = a;
+  Rect r;
+  r.inward[axis] = s.lo[axis] == box.lo[axis] ? 1.0 : -1.0;
+  const int u = axis == 0 ? 1 : 0, v = axis == 2 ? 1 : 2;
+  const auto gl = optics::gauss_legendre(4);
+  for (double xu : gl.x)
+    for (double xv : gl.x) {
+      glm::dvec3 p = s.lo;
+      p[u] = s.lo[u] + 0.5 * (xu + 1) * (s.hi[u] - s.lo[u]);
+      p[v] = s.lo[v] + 0.5 * (xv + 1) * (s.hi[v] - s.lo[v]);
+      r.points.push_back(p);
+    }
+  return r;
+}
+
+// q / sigma T^4 = (1/pi) ∫_hemisphere (1 - e^{-kappa r(w)}) cos th dw at a wall point of a
+// black box filled with isothermal gas, r(w) the chord to the opposite boundary (Modest, 3rd
+// ed., sec. 10.4). Gauss-Legendre in cos th (96) and azimuth (8 panels x 24).
+double box_gas_flux(const Box& box, const glm::dvec3& p, const glm::dvec3& inward, double kappa) {
+  int axis = 0;
+  for (int a = 0; a < 3; ++a)
+    if (inward[a] != 0) axis = a;
+  const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+  static const auto gm = optics::gauss_legendre(96);
+  static const auto gp = optics::gauss_legendre(24);
+  double sum = 0;
+  for (std::size_t i = 0; i < gm.x.size(); ++i) {
+    const double mu = 0.5 * (gm.x[i] + 1), wm = 0.5 * gm.w[i], st = std::sqrt(1 - mu * mu);
+    for (int panel = 0; panel < 8; ++panel)
+      for (std::size_t j = 0; j < gp.x.size(); ++j) {
+        const double phi = (panel + 0.5 * (gp.x[j] + 1)) * kPi / 4, wp = 0.5 * gp.w[j] * kPi / 4;
+        glm::dvec3 d(0);
+        d[axis] = inward[axis] * mu;
+        d[u] = st * std::cos(phi);
+        d[v] = st * std::sin(phi);
+        double t = 1e300;
+        for (int a = 0; a < 3; ++a) {
+          if (d[a] > 1e-15) t = std::min(t, (box.hi[a] - p[a]) / d[a]);
+          if (d[a] < -1e-15) t = std::min(t, (box.lo[a] - p[a]) / d[a]);
+        }
+        sum += wm * wp * mu * -std::expm1(-kappa * t);
+      }
+  }
+  return sum / kPi;
+}
+
+// Plane layer: isothermal grey gas between two cold black plates x = 0 and x = L, mirror side
+// walls (an infinite slab). Exact: q / sigma T^4 = 1 - 2 E_3(kappa L) (Modest, 3rd ed., eq. 14.48 with
+// no wall emission).
+Evaluation dom_plane_layer(const Case& c) {
+  const Box& box = single_enclosure(c);
+  const double kappa = absorbing_kappa(c), L = box.hi.x - box.lo.x, T = c.medium.temperature;
+  const DomRun run(c);
+  Evaluation ev;
+  for (const char* name : {"plate_lo", "plate_hi"}) {
+    ev.computed.push_back(run.region_irradiance(c, name) / (kSigma * std::pow(T, 4)));
+    ev.reference.push_back(1 - 2 * expint3(kappa * L));
+  }
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "tau %.3g, exact %.6f, ", kappa * L, ev.reference[0]);
+  ev.note = buf + run.note();
+  return ev;
+}
+
+// Black cold cube with isothermal grey gas: mean flux over each [[surface]] region against the
+// exact region mean of box_gas_flux (4 x 4 Gauss points). The note gives the exact point value
+// at the floor centre next to the published one (0.0791532, 0.5537278, 0.9989395 at kappa L =
+// 0.1, 1, 10) as a check of the reference.
+Evaluation dom_black_box_gas(const Case& c) {
+  const Box& box = single_enclosure(c);
+  const double kappa = absorbing_kappa(c), T = c.medium.temperature;
+  const DomRun run(c);
+  Evaluation ev;
+  for (const auto& s : c.surfaces) {
+    const Rect r = rect_points(c, s);
+    double ref = 0;
+    for (const auto& p : r.points) ref += box_gas_flux(box, p, r.inward, kappa);
+    ev.reference.push_back(ref / double(r.points.size()));
+    ev.computed.push_back(run.region_irradiance(c, s.name) / (kSigma * std::pow(T, 4)));
+  }
+  const glm::dvec3 centre{0.5 * (box.lo.x + box.hi.x), 0.5 * (box.lo.y + box.hi.y), box.lo.z};
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "tau %.3g, exact floor-centre point %.7f, ", kappa * (box.hi.x - box.lo.x),
+                box_gas_flux(box, centre, {0, 0, 1}, kappa));
+  ev.note = buf + run.note();
+  return ev;
+}
+
+// Corner form of the element-to-parallel-rectangle view factor (Siegel & Howell, App. C).
+double corner_factor(double a, double b, double c) {
+  const double A = a / c, B = b / c;
+  return (A / std::sqrt(1 + A * A) * std::atan(B / std::sqrt(1 + A * A)) +
+          B / std::sqrt(1 + B * B) * std::atan(A / std::sqrt(1 + B * B))) / (2 * kPi);
+}
+
+// FDS radiation_box: vacuum cube, hot black wall "hot_wall", others black at ~0 K. Flux of each
+// other [[surface]] region / sigma T_hot^4 against the exact region mean of the element-to-
+// parallel-rectangle factor. The DOM's ray effect (a diffuse emitter seen through a finite
+// angular set) is what this measures.
+Evaluation dom_radiation_box(const Case& c) {
+  const Box& box = single_enclosure(c);
+  const int hot = DomRun::region_index(c, "hot_wall");
+  const SurfaceRegion& hs = c.surfaces[std::size_t(hot)];
+  const int mi = c.material_index(hs.material);
+  const double Th = c.materials[std::size_t(mi)].temperature;
+  if (hs.lo.x != box.lo.x || hs.hi.x != box.lo.x)
+    throw Error(ErrorCategory::CaseFile, "hot_wall must be the whole x = min wall", {c.file.string()});
+  const DomRun run(c);
+  Evaluation ev;
+  for (std::size_t i = 0; i < c.surfaces.size(); ++i) {
+    if (int(i) == hot) continue;
+    const Rect r = rect_points(c, c.surfaces[i]);
+    double ref = 0;
+    for (const auto& p : r.points) {
+      const double d = p.x - box.lo.x, y0 = p.y - box.lo.y, y1 = box.hi.y - p.y, z0 = p.z - box.lo.z, z1 = box.hi.z - p.z;
+      ref += corner_factor(y0, z0, d) + corner_factor(y0, z1, d) + corner_factor(y1, z0, d) + corner_factor(y1, z1, d);
+    }
+    ev.reference.push_back(ref / double(r.points.size()));
+    ev.computed.push_back(run.region_irradiance(c, c.surfaces[i].name) / (kSigma * std::pow(Th, 4)));
+  }
+  ev.note = run.note();
+  return ev;
+}
+
+}  // namespace
+
+Evaluation dom_plane_layer_eval(const Case& c) { return dom_plane_layer(c); }
+Evaluation dom_black_box_gas_eval(const Case& c) { return dom_black_box_gas(c); }
+Evaluation dom_radiation_box_eval(const Case& c) { return dom_radiation_box(c); }
+
+}  // namespace vst::validation

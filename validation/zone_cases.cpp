@@ -1,0 +1,240 @@
+// Evaluators for the zone-method comparisons of validation/manifest.toml. Each meshes the case
+// (mesh::build_mesh), builds frame 0's transport problem (solver::FrameProblem) and runs the
+// zone solver with the case's [solver] keys. The reference side is computed here from the
+// case's geometry and temperatures with formulas independent of VST's solver code.
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "mesh/error.h"
+#include "mesh/stage/mesh_stage.h"
+#include "solver/stage/frame_problem.h"
+#include "solver/zone/zone_solver.h"
+#include "validation/scene.h"
+#include "validation/validate.h"
+
+namespace vst::validation {
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kSigma = 5.670374419e-8;  // W m^-2 K^-4 (CODATA 2018)
+
+struct ZoneRun {
+  explicit ZoneRun(const Case& c) : file(mesh::build_mesh(c)), fp(c, file, 0), result(run(c, fp)) {}
+  static transport::TransportResult run(const Case& c, const solver::FrameProblem& fp) {
+    if (c.solver.bands != "grey")
+      throw Error(ErrorCategory::CaseFile, "zone comparisons run in the grey thermal band set, not " + c.solver.bands, {c.file.string()});
+    return zone::solve_zone(fp.problem, zone::zone_settings(c.solver));
+  }
+  // Area-weighted mean collided irradiance E_c of the patches of [[surface]] region `name`.
+  double region_irradiance(const Case& c, const std::string& name) const {
+    return region_mean(c, file, result.frame.patch_irradiance, name);
+  }
+  std::string note() const {
+    char buf[64];
+    std::string s = std::to_string(file.mesh.num_tets()) + " tets";
+    for (const auto& [k, v] : result.metrics)
+      if (k == "surface_zones" || k == "gas_zones") {
+        s += ", " + std::to_string(long(v)) + " " + k;
+      } else if (k == "smoothing_max_rel_correction") {
+        std::snprintf(buf, sizeof buf, ", smoothing max %.2g", v);
+        s += buf;
+      }
+    std::snprintf(buf, sizeof buf, ", balance %.1e", result.balance.rel_error);
+    return s + buf;
+  }
+  const mesh::MeshFile file;
+  const solver::FrameProblem fp;
+  const transport::TransportResult result;
+};
+
+double sigma_T4(const Case& c, const std::string& material) {
+  const int m = c.material_index(material);
+  if (m < 0) throw Error(ErrorCategory::CaseFile, "the case has no material '" + material + "'", {c.file.string()});
+  const double T = c.materials[std::size_t(m)].temperature;
+  return kSigma * T * T * T * T;
+}
+
+const SurfaceRegion& region(const Case& c, const std::string& name) {
+  for (const auto& s : c.surfaces)
+    if (s.name == name) return s;
+  throw Error(ErrorCategory::CaseFile, "the case has no [[surface]] named '" + name + "'", {c.file.string()});
+}
+
+// Howell, A Catalog of Radiation Heat Transfer Configuration Factors (3rd ed., 2010), C-11:
+// directly opposed parallel equal rectangles a x b at distance c.
+double parallel_rectangles(double a, double b, double c) {
+  const double X = a / c, Y = b / c;
+  const double t = std::log(std::sqrt((1 + X * X) * (1 + Y * Y) / (1 + X * X + Y * Y))) +
+                   X * std::sqrt(1 + Y * Y) * std::atan(X / std::sqrt(1 + Y * Y)) +
+                   Y * std::sqrt(1 + X * X) * std::atan(Y / std::sqrt(1 + X * X)) - X * std::atan(X) - Y * std::atan(Y);
+  return 2.0 / (kPi * X * Y) * t;
+}
+
+// Howell C-14: from a rectangle of width w (normal to the common edge) to a perpendicular
+// rectangle of height h sharing an edge of length l.
+double perpendicular_rectangles(double w, double h, double l) {
+  const double W = w / l, H = h / l, W2 = W * W, H2 = H * H, R2 = W2 + H2;
+  const double log_term = std::log((1 + W2) * (1 + H2) / (1 + R2)) +
+                          W2 * std::log(W2 * (1 + R2) / ((1 + W2) * R2)) + H2 * std::log(H2 * (1 + R2) / ((1 + H2) * R2));
+  return (W * std::atan(1 / W) + H * std::atan(1 / H) - std::sqrt(R2) * std::atan(1 / std::sqrt(R2)) + 0.25 * log_term) /
+         (kPi * W);
+}
+
+// Howell B-3 (Siegel & Howell, App. C): plane element to a parallel rectangle a x b with one
+// corner above the element at distance c.
+double element_to_corner_rectangle(double a, double b, double c) {
+  const double A = a / c, B = b / c;
+  return (A / std::sqrt(1 + A * A) * std::atan(B / std::sqrt(1 + A * A)) +
+          B / std::sqrt(1 + B * B) * std::atan(A / std::sqrt(1 + B * B))) /
+         (2 * kPi);
+}
+
+// View factor from the "receiver" region to the "hot" one, F = E_receiver / (sigma T_hot^4)
+// with every other surface black and cold: two parallel directly opposed equal rectangles or
+// two perpendicular ones with a common edge, recognised from the regions' planes.
+Evaluation zone_view_factor(const Case& c) {
+  const SurfaceRegion& hot = region(c, "hot");
+  const SurfaceRegion& rec = region(c, "receiver");
+  const int ah = hot.normal_axis(), ar = rec.normal_axis();
+  const glm::dvec3 eh = hot.hi - hot.lo, er = rec.hi - rec.lo;
+  double F = 0;
+  if (ah == ar) {
+    const int u = (ah + 1) % 3, v = (ah + 2) % 3;
+    F = parallel_rectangles(er[u], er[v], std::abs(hot.lo[ah] - rec.lo[ah]));
+  } else {
+    const int l = 3 - ah - ar;  // the common edge's axis
+    F = perpendicular_rectangles(er[ah], eh[ar], er[l]);
+  }
+  const ZoneRun run(c);
+  Evaluation ev;
+  ev.computed.push_back(run.region_irradiance(c, "receiver") / sigma_T4(c, "hot"));
+  ev.reference.push_back(F);
+  ev.note = run.note();
+  return ev;
+}
+
+// FDS radiation_box (FDS Verification Guide; Verification/Radiation/radiation_box_*.fds): hot
+// black wall x = 0 of a 1 m cube, the other walls black at ~0 K; flux on the opposite wall at
+// points of its diagonal is sigma T^4 Phi, Phi = sum of four element-to-corner-rectangle
+// factors. The case's small [[surface]] regions named "p..." sample the diagonal.
+Evaluation zone_fds_radiation_box(const Case& c) {
+  const ZoneRun run(c);
+  const double E_hot = sigma_T4(c, "hot");
+  Evaluation ev;
+  for (const auto& s : c.surfaces) {
+    if (s.name.empty() || s.name[0] != 'p') continue;
+    const glm::dvec3 x = 0.5 * (s.lo + s.hi);
+    const double d = 1.0, y = x.y, z = x.z;
+    const double Phi = element_to_corner_rectangle(y, z, d) + element_to_corner_rectangle(1 - y, z, d) +
+                       element_to_corner_rectangle(y, 1 - z, d) + element_to_corner_rectangle(1 - y, 1 - z, d);
+    ev.computed.push_back(run.region_irradiance(c, s.name) / E_hot);
+    ev.reference.push_back(Phi);
+  }
+  ev.note = std::to_string(ev.computed.size()) + " points, " + run.note();
+  return ev;
+}
+
+// Isothermal enclosure (walls and gas at one temperature T, any emissivity, extinction and
+// albedo): the field is black-body radiation, E = sigma T^4 on every wall and G = 4 sigma T^4
+// in the gas (Modest, 3rd ed., sec. 1.6 / 5.3). Checks every patch and the volume mean of G.
+Evaluation zone_isothermal_enclosure(const Case& c) {
+  const ZoneRun run(c);
+  const double Eb = kSigma * std::pow(c.materials.at(0).temperature, 4);
+  Evaluation ev;
+  for (double E : run.result.frame.patch_irradiance) {
+    ev.computed.push_back(E);
+    ev.reference.push_back(Eb);
+  }
+  double GV = 0, V = 0;
+  for (std::size_t t = 0; t < run.file.mesh.num_tets(); ++t) {
+    GV += run.result.frame.tet_fluence[t] * run.file.mesh.tet_volume(t);
+    V += run.file.mesh.tet_volume(t);
+  }
+  // Only where the gas has zones: in clear air (beta = 0) G is the gather's Monte Carlo estimate.
+  if (!run.fp.medium.is_vacuum() && c.medium.value > 0 && GV > 0) {
+    ev.computed.push_back(GV / V);
+    ev.reference.push_back(4 * Eb);
+  }
+  ev.note = run.note();
+  return ev;
+}
+
+// Gauss-Legendre nodes and weights on [0, 1] (Newton on P_n).
+void gauss_legendre(int n, std::vector<double>& x, std::vector<double>& w) {
+  x.resize(std::size_t(n));
+  w.resize(std::size_t(n));
+  for (int i = 0; i < n; ++i) {
+    double t = std::cos(kPi * (i + 0.75) / (n + 0.5)), dp = 0;
+    for (int it = 0; it < 100; ++it) {
+      double p0 = 1, p1 = t;
+      for (int k = 2; k <= n; ++k) {
+        const double p2 = ((2 * k - 1) * t * p1 - (k - 1) * p0) / k;
+        p0 = p1;
+        p1 = p2;
+      }
+      dp = n * (t * p1 - p0) / (t * t - 1);
+      const double dt = p1 / dp;
+      t -= dt;
+      if (std::abs(dt) < 1e-16) break;
+    }
+    x[std::size_t(i)] = 0.5 * (1 - t);
+    w[std::size_t(i)] = 1.0 / ((1 - t * t) * dp * dp);
+  }
+}
+
+// Exact flux at the centre of a wall of a black cube (edge L, cold walls) filled with an
+// isothermal grey absorbing gas of absorption kappa: q / (sigma T^4) = (1/pi) ∫_2pi (1 -
+// e^{-kappa s(w)}) cos th dw, s the chord to the far walls. By symmetry 8 sectors of azimuth
+// phi in [0, pi/4]; in each the chord ends on the opposite wall (s = L / cos th) for th below
+// the edge angle tan th* = (L/2) / (L cos phi), on the side wall (s = L/2 / (sin th cos phi))
+// above it. Both pieces are smooth: Gauss-Legendre 96 x 96 per piece gives ~1e-12.
+double cube_centre_flux(double kappa, double L) {
+  std::vector<double> x, w;
+  gauss_legendre(96, x, w);
+  double q = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double phi = 0.25 * kPi * x[i], wphi = 0.25 * kPi * w[i];
+    const double th_edge = std::atan(0.5 / std::cos(phi));
+    for (std::size_t j = 0; j < x.size(); ++j) {
+      const double t1 = th_edge * x[j];
+      q += wphi * th_edge * w[j] * (1 - std::exp(-kappa * L / std::cos(t1))) * std::cos(t1) * std::sin(t1);
+      const double t2 = th_edge + (0.5 * kPi - th_edge) * x[j];
+      const double s2 = 0.5 * L / (std::sin(t2) * std::cos(phi));
+      q += wphi * (0.5 * kPi - th_edge) * w[j] * (1 - std::exp(-kappa * s2)) * std::cos(t2) * std::sin(t2);
+    }
+  }
+  return 8 * q / kPi;
+}
+
+// The black cube of edge L (the enclosure) with a cold black wall and an isothermal grey
+// non-scattering gas; the small [[surface]] "centre" at a wall centre samples the flux.
+Evaluation zone_black_cube_centre_flux(const Case& c) {
+  if (c.enclosures.size() != 1 || c.medium.type != MediumSettings::Type::Homogeneous ||
+      c.medium.quantity != MediumSettings::Quantity::Extinction || c.medium.albedo != 0)
+    throw Error(ErrorCategory::CaseFile, "zone_black_cube_centre_flux needs one enclosure and a homogeneous "
+                                         "non-scattering extinction_coefficient medium", {c.file.string()});
+  const double L = c.enclosures[0].hi.x - c.enclosures[0].lo.x;
+  const ZoneRun run(c);
+  const double Tg = c.medium.temperature;
+  Evaluation ev;
+  ev.computed.push_back(run.region_irradiance(c, "centre") / (kSigma * Tg * Tg * Tg * Tg));
+  ev.reference.push_back(cube_centre_flux(c.medium.value, L));
+  ev.note = "tau = " + std::to_string(c.medium.value * L) + ", " + run.note();
+  return ev;
+}
+
+}  // namespace
+
+// Registered in direct_cases.cpp's evaluators().
+Evaluation zone_view_factor_eval(const Case& c) { return zone_view_factor(c); }
+Evaluation zone_fds_radiation_box_eval(const Case& c) { return zone_fds_radiation_box(c); }
+Evaluation zone_isothermal_enclosure_eval(const Case& c) { return zone_isothermal_enclosure(c); }
+Evaluation zone_black_cube_centre_flux_eval(const Case& c) { return zone_black_cube_centre_flux(c); }
+double zone_cube_centre_flux_reference(double kappa, double L) { return cube_centre_flux(kappa, L); }
+
+}  // namespace vst::validation
