@@ -116,7 +116,7 @@ namespace {
 // when the case solves nothing.
 std::optional<solver::SolutionFile> load_solution(const Case& c, const mesh::MeshFile& m, const fs::path& out) {
   const fs::path path = out / "solution.h5";
-  if (c.solver.method == "none") {
+  if (c.solver.method == "none" || c.solver.method == "montecarlo") {
     if (fs::exists(path)) spdlog::info("[solver] method = none: {} is not used", path.string());
     return std::nullopt;
   }
@@ -171,7 +171,8 @@ int cmd_run(const Options& o) {
   const fs::path out = output_dir(o, c);
   // Refuse up front, before any stage runs, if a result would be replaced without --overwrite.
   check_overwrite(o, c, out / "mesh.h5");
-  const bool solve = c.solver.method != "none" && o.until != "mesh";
+  // The Monte Carlo reference has no object-space stage: `vst project` renders it.
+  const bool solve = c.solver.method != "none" && c.solver.method != "montecarlo" && o.until != "mesh";
   if (solve) check_overwrite(o, c, out / "solution.h5");
   if (o.until != "mesh" && o.until != "solve") check_overwrite(o, c, out / "metrics.json");
   ConsoleProgress progress(o.quiet);

@@ -17,6 +17,9 @@
 #include "projection/image.h"
 #include "projection/json.h"
 #include "projection/render.h"
+#if VST_HAVE_MONTECARLO
+#include "projection/reference_render.h"
+#endif
 #include "projection/sampling.h"
 #include "projection/sensors.h"
 #include "projection/sign_history.h"
@@ -177,7 +180,18 @@ ProjectionReport run_projection_stage(const Case& c, const mesh::MeshFile& file,
   }
   const std::vector<SignInfo> signs = photometric ? find_signs(c, surfaces, file.mesh) : std::vector<SignInfo>{};
   if (!photometric) report.notes.push_back("sign verdicts left out: grey (thermal) band set has no photometry");
-  if (!solution || solution->empty()) report.notes.push_back("no solution: images hold direct light only");
+  const bool reference = c.solver.method == "montecarlo";
+#if !VST_HAVE_MONTECARLO
+  if (reference)
+    throw Error(ErrorCategory::NotImplemented, "this VST build has no Monte Carlo path tracer", c.solver.where);
+#endif
+  if (reference) {
+    report.notes.push_back("Monte Carlo reference: images from the path tracer (all light paths), with their "
+                           "standard error in *_stderr.exr; sign verdicts left out (the reference renderer tracks "
+                           "no sign footprints); sensors hold direct light only");
+  } else if (!solution || solution->empty()) {
+    report.notes.push_back("no solution: images hold direct light only");
+  }
   if (!do_sensors && !c.sensors.empty()) report.notes.push_back("sensors left out: a single camera was asked for");
   std::vector<int> tracked;
   for (const SignInfo& s : signs) tracked.push_back(s.region);
@@ -204,6 +218,12 @@ ProjectionReport run_projection_stage(const Case& c, const mesh::MeshFile& file,
     }
     const Gatherer gatherer(scene);
     const std::string label = frame_label(f);
+#if VST_HAVE_MONTECARLO
+    // [solver] method = "montecarlo": every image is the unbiased path tracer's reference
+    // (reference_render.h), with its standard error; no object-space solution is used.
+    std::optional<montecarlo::PathTracer> tracer;
+    if (reference) tracer.emplace(walker, medium, lights, reference_surfaces(surfaces, file.mesh, lights));
+#endif
 
     for (std::size_t ci = 0; ci < cameras.size(); ++ci) {
       const CameraModel& cam = cameras[ci];
@@ -211,7 +231,20 @@ ProjectionReport run_projection_stage(const Case& c, const mesh::MeshFile& file,
       ro.frame_seed = f.index;
       ro.frame_label = label;
       ro.tracked_regions = tracked;
-      RenderResult r = render(cam, gatherer, camera_tets[ci], ro, progress);
+      RenderResult r;
+      std::optional<BandImage> std_error;
+#if VST_HAVE_MONTECARLO
+      if (tracer) {
+        ReferenceImage ref = render_reference(cam, *tracer, bands, camera_tets[ci], {f.index, label}, progress);
+        r.image = std::move(ref.image);
+        r.rays = ref.stats.paths;
+        r.tet_steps = ref.stats.tet_steps;
+        r.seconds = ref.seconds;
+        r.threads = ref.threads;
+        std_error = std::move(ref.std_error);
+      } else
+#endif
+        r = render(cam, gatherer, camera_tets[ci], ro, progress);
       report.rays += r.rays;
       report.tet_steps += r.tet_steps;
       report.render_seconds += r.seconds;
@@ -224,6 +257,10 @@ ProjectionReport run_projection_stage(const Case& c, const mesh::MeshFile& file,
         meta.extra["exposure_ev"] = std::to_string(cam.settings().exposure);
         write_exr(staging.path(fs::path("images") / (base + ".exr")), r.image, bands, meta);
         files.set("exr", "images/" + base + ".exr");
+        if (std_error) {
+          write_exr(staging.path(fs::path("images") / (base + "_stderr.exr")), *std_error, bands, meta);
+          files.set("std_error_exr", "images/" + base + "_stderr.exr");
+        }
       }
       if (c.output.png) {
         write_png(staging.path(fs::path("images") / (base + ".png")), tone_map(r.image, bands, cam.settings().exposure));
@@ -253,7 +290,7 @@ ProjectionReport run_projection_stage(const Case& c, const mesh::MeshFile& file,
                      .set("threads", r.threads)
                      .set("rays_per_second", r.seconds > 0 ? static_cast<double>(r.rays) / r.seconds : 0.0)
                      .set("tet_steps_per_second", r.seconds > 0 ? static_cast<double>(r.tet_steps) / r.seconds : 0.0));
-      for (std::size_t k = 0; k < signs.size(); ++k) {
+      for (std::size_t k = 0; k < signs.size() && r.coverage.size() == signs.size(); ++k) {
         const JinEstimate jin =
             jin_estimate(signs[k], cam.settings().position, camera_tets[ci], walker, medium, bands, sign_criteria);
         const SignVerdict v = sign_verdict(signs[k], cam, r.coverage[k], y, jin, sign_criteria);
@@ -315,7 +352,7 @@ ProjectionReport run_projection_stage(const Case& c, const mesh::MeshFile& file,
                      .set("bands", bands.name())
                      .set("radiance_unit", radiance_unit(bands))
                      .set("illuminance_unit", photometric ? "lx" : "W/m^2")
-                     .set("solution", solution && !solution->empty() ? solution->method() : std::string("none"))
+                     .set("solution", reference ? std::string("montecarlo") : solution && !solution->empty() ? solution->method() : std::string("none"))
                      .set("threads", omp_get_max_threads())
                      .set("frames", jframes)
                      .set("cameras", jcams)

@@ -1,4 +1,5 @@
 // Direct light integrated over patches and tets: the zone / DOM solvers' sources (direct_light.h).
+#include <cstdio>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -69,12 +70,29 @@ TetDirect DirectLight::tet_source() const {
     const std::uint64_t tet_seed = mix_seed(settings_.seed ^ 0x7e7ull, t);
     // Point lights close to the tet: the near-field direction integral (exact in r).
     std::vector<char> near(nl, 0);
+    bool near_thick = false;  // a near light fell back to the point rule: use the degree-5 one
     double g[optics::kMaxBands] = {}, q[3 * optics::kMaxBands] = {};
     for (std::size_t l = 0; l < nl; ++l) {
       if (lights_[l].kind != SceneLight::Kind::Point || light_tet_[l] < 0) continue;
       if (glm::length(lights_[l].point->position() - centroid) >= settings_.near_field * radius) continue;
+      // The near-field rule is a signed sum of cones over the faces; for a light almost in a
+      // face's plane (a downlight a few mm under its housing) the cancellation can leave a
+      // negative tet integral, which G cannot have. Such a light is then left to the interior
+      // point rule below (the degree-5 rule: the light lies outside the tet, so the integrand
+      // is finite there) instead of entering a wrong sign.
+      double gl[optics::kMaxBands] = {}, ql[3 * optics::kMaxBands] = {};
+      near_field(l, std::int32_t(t), gl, ql);
+      bool positive = true;
+      for (int b = 0; b < nb; ++b) positive = positive && gl[b] >= 0;
+      if (!positive && light_tet_[l] != std::int32_t(t)) {
+        near_thick = true;
+        continue;
+      }
       near[l] = 1;
-      near_field(l, std::int32_t(t), g, q);
+      for (int b = 0; b < nb; ++b) {
+        g[b] += std::max(gl[b], 0.0);
+        for (int a = 0; a < 3; ++a) q[a * nb + b] += ql[a * nb + b];
+      }
     }
     for (int b = 0; b < nb; ++b) {
       g[b] /= volume;
@@ -84,7 +102,7 @@ TetDirect DirectLight::tet_source() const {
     // (beta x diameter > 0.5: e^{-beta s} varies too much for the degree-2 rule).
     double tau = 0;
     for (int b = 0; b < nb; ++b) tau = std::max(tau, medium_.extinction(std::int32_t(t), b) * 2.0 * radius);
-    const auto rule = tau > 0.5 ? thick_rule : base_rule;
+    const auto rule = tau > 0.5 || near_thick ? thick_rule : base_rule;
     for (std::size_t k = 0; k < rule.size(); ++k) {
       const auto& r = rule[k];
       const ScenePoint x{r.bary[0] * p[0] + r.bary[1] * p[1] + r.bary[2] * p[2] + r.bary[3] * p[3], std::int32_t(t), -1};

@@ -43,10 +43,14 @@ public:
   int integer(std::size_t index, const std::string& what) const {
     double v = number(index, what);
     if (v != std::floor(v)) photometric_error(file_, at(index, what).number, what + " must be an integer");
+    // Counts and flags are small; a value beyond int (fuzzing found 5e118) is a damaged file,
+    // and converting it would be undefined behaviour.
+    if (std::abs(v) > 1e9) photometric_error(file_, at(index, what).number, what + " is out of range: " + l_text(index));
     return static_cast<int>(v);
   }
 
 private:
+  std::string l_text(std::size_t index) const { return index < lines_.size() ? lines_[index].text : std::string(); }
   const std::vector<TextLine>& lines_;
   const std::filesystem::path& file_;
 };

@@ -96,12 +96,15 @@ bool method_available(const std::string& method) {
 }
 
 SolutionFile solve_frames(const Case& c, const mesh::MeshFile& file, ProgressSink* progress, double frame_time) {
-  if (!method_available(c.solver.method))
+  if (c.solver.method != "montecarlo" && !method_available(c.solver.method))
     throw Error(ErrorCategory::NotImplemented,
                 "solver method '" + c.solver.method + "' is not available in this VST build", c.solver.where);
   if (c.solver.method == "none")
     throw Error(ErrorCategory::Usage, "[solver] method = \"none\": there is nothing to solve (`vst project` draws "
                                       "direct light only)", c.solver.where);
+  if (c.solver.method == "montecarlo")
+    throw Error(ErrorCategory::Usage, "[solver] method = \"montecarlo\" stores no solution: `vst project` renders the "
+                                      "path-traced reference images", c.solver.where);
   std::vector<std::size_t> frames;
   const std::size_t nf = std::max<std::size_t>(1, file.medium_times.size());
   for (std::size_t f = 0; f < nf; ++f) frames.push_back(f);
