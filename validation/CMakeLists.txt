@@ -3,6 +3,7 @@ file(GLOB VST_VALIDATION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*
 set(VST_VALIDATION_SKIPPED)
 foreach(m ${VST_SKIP_METHODS})  # solver/CMakeLists.txt: methods left out of this build tree
   list(FILTER VST_VALIDATION_SOURCES EXCLUDE REGEX "/${m}_cases\\.cpp$")
+  list(FILTER VST_VALIDATION_SOURCES EXCLUDE REGEX "/cross_cases\\.cpp$")  # needs every method
   string(TOUPPER ${m} M)
   list(APPEND VST_VALIDATION_SKIPPED VST_SKIP_${M}=1)
 endforeach()

@@ -67,6 +67,7 @@ Evaluation zone_view_factor_eval(const Case& c);             // zone_cases.cpp
 Evaluation zone_fds_radiation_box_eval(const Case& c);       // zone_cases.cpp
 Evaluation zone_isothermal_enclosure_eval(const Case& c);    // zone_cases.cpp
 Evaluation zone_black_cube_centre_flux_eval(const Case& c);  // zone_cases.cpp
+Evaluation cross_method_walls(const Case& c);                // cross_cases.cpp
 Evaluation dom_plane_layer_eval(const Case& c);              // dom_cases.cpp
 Evaluation dom_black_box_gas_eval(const Case& c);            // dom_cases.cpp
 Evaluation dom_radiation_box_eval(const Case& c);            // dom_cases.cpp
@@ -87,6 +88,9 @@ const std::map<std::string, Evaluator>& evaluators() {
       {"dom_plane_layer", dom_plane_layer_eval},
       {"dom_black_box_gas", dom_black_box_gas_eval},
       {"dom_radiation_box", dom_radiation_box_eval},
+#endif
+#if !VST_SKIP_ZONE && !VST_SKIP_DOM && !VST_SKIP_MONTECARLO
+      {"cross_method_walls", cross_method_walls},
 #endif
   };
   return registry;
