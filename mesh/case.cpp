@@ -403,6 +403,8 @@ OutputSettings read_output(TableReader r, const fs::path& folder) {
   o.exr = r.boolean("exr", o.exr);
   o.png = r.boolean("png", o.png);
   o.false_colour = r.boolean("false_colour", o.false_colour);
+  o.gif = r.boolean("gif", o.gif);
+  o.gif_fps = int(r.integer("gif_fps", o.gif_fps, 1, 100));
   o.overwrite = r.boolean("overwrite", o.overwrite);
   r.finish();
   return o;

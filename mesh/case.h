@@ -203,6 +203,8 @@ struct Sensor {
 struct OutputSettings {
   std::filesystem::path dir = "out";  // relative to the case folder unless -o is given
   bool exr = true, png = true, false_colour = true;
+  bool gif = false;                 // an animated GIF per camera over the frames (images/CAMERA.gif)
+  int gif_fps = 2;                  // frames per second of that animation
   bool overwrite = false;           // rerunning into an existing output folder is explicit
   SourceLocation where;
 };

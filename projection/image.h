@@ -72,5 +72,8 @@ void write_exr(const std::filesystem::path& path, const BandImage& image, const 
                const ExrMetadata& meta);
 // Writes an 8-bit RGB PNG atomically. vst::Error(Io) on failure.
 void write_png(const std::filesystem::path& path, const Raster& raster);
+// An animated GIF (loops forever) of equally sized frames, e.g. one camera over the frames of
+// a fire; 256 colours per frame (OpenImageIO's quantiser): for viewing, not for measuring.
+void write_gif_animation(const std::filesystem::path& path, const std::vector<Raster>& frames, int frames_per_second);
 
 }  // namespace vst::projection

@@ -74,4 +74,27 @@ void write_png(const std::filesystem::path& path, const Raster& raster) {
   });
 }
 
+void write_gif_animation(const std::filesystem::path& path, const std::vector<Raster>& frames, int frames_per_second) {
+  require(!frames.empty() && frames_per_second > 0, "GIF: no frames or no frame rate");
+  for (const Raster& r : frames)
+    require(r.width == frames[0].width && r.height == frames[0].height && r.width > 0, "GIF: frames differ in size");
+  OIIO::ImageSpec spec(frames[0].width, frames[0].height, 3, OIIO::TypeDesc::UINT8);
+  const int fps[2] = {frames_per_second, 1};
+  spec.attribute("FramesPerSecond", OIIO::TypeRational, fps);
+  spec.attribute("oiio:LoopCount", 0);  // loop forever
+  std::vector<OIIO::ImageSpec> specs(frames.size(), spec);
+  write_atomically(path, [&](const std::filesystem::path& tmp) {
+    auto out = OIIO::ImageOutput::create("gif");
+    if (!out) fail(tmp, "no gif writer: " + OIIO::geterror());
+    if (!out->supports("multiimage")) fail(tmp, "this OpenImageIO's GIF writer cannot write animations");
+    // All frames are declared up front, then each is written as a subimage of one file.
+    if (!out->open(tmp.string(), int(specs.size()), specs.data())) fail(tmp, out->geterror());
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+      if (i > 0 && !out->open(tmp.string(), specs[i], OIIO::ImageOutput::AppendSubimage)) fail(tmp, out->geterror());
+      if (!out->write_image(OIIO::TypeDesc::UINT8, frames[i].rgb.data())) fail(tmp, out->geterror());
+    }
+    if (!out->close()) fail(tmp, out->geterror());
+  });
+}
+
 }  // namespace vst::projection

@@ -202,6 +202,7 @@ ProjectionReport run_projection_stage(const Case& c, const mesh::MeshFile& file,
   Json jcams = Json::array(), jsensors = Json::array(), jsigns = Json::array(), jframes = Json::array();
   const double setup_seconds = since(t_start);
 
+  std::vector<std::vector<Raster>> animation(cameras.size());  // [output] gif: per camera, per frame
   for (const FrameRef& f : frames) {
     jframes.push(Json::object().set("index", static_cast<std::uint64_t>(f.index)).set("time_s", f.time));
     const direct::MediumOptics medium = direct::MediumOptics::from_mesh_file(file, f.index, c.medium, bands);
@@ -262,9 +263,13 @@ ProjectionReport run_projection_stage(const Case& c, const mesh::MeshFile& file,
           files.set("std_error_exr", "images/" + base + "_stderr.exr");
         }
       }
-      if (c.output.png) {
-        write_png(staging.path(fs::path("images") / (base + ".png")), tone_map(r.image, bands, cam.settings().exposure));
-        files.set("png", "images/" + base + ".png");
+      if (c.output.png || c.output.gif) {
+        Raster tone_mapped = tone_map(r.image, bands, cam.settings().exposure);
+        if (c.output.png) {
+          write_png(staging.path(fs::path("images") / (base + ".png")), tone_mapped);
+          files.set("png", "images/" + base + ".png");
+        }
+        if (c.output.gif) animation[ci].push_back(std::move(tone_mapped));
       }
       LogScale scale = log_scale_for(y);
       if (c.output.false_colour) {
@@ -369,6 +374,10 @@ ProjectionReport run_projection_stage(const Case& c, const mesh::MeshFile& file,
                                          .set("rays_per_second", report.render_seconds > 0 ? report.rays / report.render_seconds : 0.0)
                                          .set("tet_steps_per_second",
                                               report.render_seconds > 0 ? report.tet_steps / report.render_seconds : 0.0));
+  for (std::size_t ci = 0; ci < cameras.size() && c.output.gif; ++ci)
+    if (!animation[ci].empty())
+      write_gif_animation(staging.path(fs::path("images") / (cameras[ci].settings().name + ".gif")), animation[ci],
+                          c.output.gif_fps);
   if (!history.empty()) {
     write_text_atomically(staging.path("signs.csv"), sign_history_csv(history));
     write_text_atomically(staging.path("signs.svg"), sign_history_svg(history, sign_criteria));

@@ -5,6 +5,11 @@
 #include <gtest/gtest.h>
 
 #include "mesh/error.h"
+#include <OpenImageIO/imageio.h>
+
+#include <filesystem>
+
+#include "projection/image.h"
 #include "projection/json.h"
 #include "projection/tone_map.h"
 #include "solver/optics/cie.h"
@@ -85,6 +90,38 @@ TEST(Json, WritesOrderedObjectsAndNullForNonFinite) {
   j.set("b", 2);
   const std::string s = j.dump();
   EXPECT_EQ(s, "{\n  \"b\": 2,\n  \"a\": [\n    1.5,\n    null,\n    true\n  ],\n  \"s\": \"q\\\"x\"\n}\n");
+}
+
+}  // namespace
+}  // namespace vst::projection
+
+namespace vst::projection {
+namespace {
+
+TEST(GifAnimation, OneSubimagePerFrameInOrder) {
+  const auto path = std::filesystem::temp_directory_path() / "vst_gif_test.gif";
+  std::vector<Raster> frames;
+  for (int f = 0; f < 3; ++f) {
+    Raster r;
+    r.width = 8;
+    r.height = 4;
+    r.rgb.assign(8 * 4 * 3, std::uint8_t(40 + 80 * f));  // a grey level per frame
+    frames.push_back(r);
+  }
+  write_gif_animation(path, frames, 2);
+  auto in = OIIO::ImageInput::open(path.string());
+  ASSERT_TRUE(in);
+  int n = 0;
+  std::vector<std::uint8_t> px(8 * 4 * 4);
+  while (in->seek_subimage(n, 0)) {
+    ASSERT_EQ(in->spec().width, 8);
+    ASSERT_TRUE(in->read_image(n, 0, 0, 3, OIIO::TypeDesc::UINT8, px.data()));
+    EXPECT_NEAR(int(px[0]), 40 + 80 * n, 2) << "frame " << n;  // palette quantisation
+    ++n;
+  }
+  EXPECT_EQ(n, 3);
+  std::filesystem::remove(path);
+  EXPECT_THROW(write_gif_animation(path, {}, 2), Error);
 }
 
 }  // namespace
