@@ -102,6 +102,12 @@ std::vector<Smoke3dSizeRow> read_smoke3d_sizes(const std::string& path) {
       throw Error(ErrorCategory::InputFile, "3D smoke size line has " + std::to_string(v.size()) + " columns, expected 4 or 6", {path, line_no});
     for (double e : v)
       if (!std::isfinite(e)) throw Error(ErrorCategory::InputFile, "non-finite number in 3D smoke size line", {path, line_no});
+    // Byte counts: whole, non-negative and below 2^53 (a damaged line must not reach the
+    // integer conversion: fuzzing found 8e107 there).
+    for (std::size_t k : {std::size_t(1), std::size_t(2), std::size_t(4)})
+      if (k < v.size() && !(v[k] >= 0 && v[k] <= 9.007e15 && v[k] == std::floor(v[k])))
+        throw Error(ErrorCategory::InputFile, "3D smoke size line has a byte count that is not a whole number >= 0",
+                    {path, line_no});
     Smoke3dSizeRow r;
     r.time = v[0];
     r.nchars_in = (long long)v[1];

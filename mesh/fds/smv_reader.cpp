@@ -70,6 +70,7 @@ SmvCase read_smv(const std::string& path) {
     const std::string line = in.next("a keyword");
     if (line.empty() || line[0] == ' ' || line[0] == '\t') continue;
     const auto t = tokens(line);
+    if (t.empty()) continue;  // a comment-only line ("! ..."): no keyword (found by fuzzing)
     const auto p = parsers.find(t.front());
     if (p != parsers.end()) p->second(line);
   }

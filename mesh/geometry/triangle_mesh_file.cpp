@@ -55,6 +55,63 @@ struct Fail {
   }
 };
 
+// --- Header checks before OpenMesh ---------------------------------------------------------
+// OpenMesh trusts headers: fuzzing found a PLY whose property line was binary garbage on which
+// its reader spun for over 10 s, and counts larger than the file make it allocate or loop for
+// nothing. PLY and OFF headers are therefore checked here first: known keywords only, and
+// element counts no larger than the file could hold (every element takes at least one byte).
+void check_header(const std::filesystem::path& file, const std::string& ext, const Fail& fail) {
+  if (ext != ".ply" && ext != ".off") return;
+  std::error_code ec;
+  const double size = double(std::filesystem::file_size(file, ec));
+  std::ifstream in(file, std::ios::binary);
+  std::string line;
+  auto count_ok = [&](const std::string& token) {
+    if (token.empty() || token.size() > 12 || token.find_first_not_of("0123456789") != std::string::npos) return false;
+    return std::stod(token) <= size;
+  };
+  if (ext == ".off") {
+    // ASCII OFF only: the magic alone on its line, then "vertices faces edges".
+    std::getline(in, line);
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    static const char* const kMagic[] = {"OFF", "COFF", "NOFF", "CNOFF", "STOFF", "STNOFF", "STCOFF", "STCNOFF"};
+    if (std::find(std::begin(kMagic), std::end(kMagic), line) == std::end(kMagic))
+      fail("OFF header must be one of OFF, COFF, NOFF, CNOFF, STOFF alone on the first line (binary OFF is not read)");
+    std::string counts;
+    while (std::getline(in, counts) && (counts.empty() || counts[0] == '#')) {
+    }
+    std::istringstream words(counts);
+    std::string nv, nf, ne, extra;
+    words >> nv >> nf >> ne >> extra;
+    if (!count_ok(nv) || !count_ok(nf) || !extra.empty())
+      fail("OFF header counts are not whole numbers the file could hold");
+    return;
+  }
+  if (!std::getline(in, line) || line.rfind("ply", 0) != 0) fail("PLY file without the 'ply' magic line");
+  for (int n = 0; n < 10000 && std::getline(in, line); ++n) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::istringstream words(line);
+    std::vector<std::string> w;
+    for (std::string t; words >> t;) w.push_back(t);
+    const std::string key = w.empty() ? std::string() : w[0];
+    const std::string where = "PLY header line " + std::to_string(n + 2);
+    if (key == "end_header" && w.size() == 1) return;
+    if (key == "comment" || key == "obj_info") continue;
+    if (key == "format") {
+      if (w.size() != 3 || (w[1] != "ascii" && w[1] != "binary_little_endian" && w[1] != "binary_big_endian") ||
+          w[2] != "1.0")
+        fail(where + ": expected 'format ascii|binary_little_endian|binary_big_endian 1.0'");
+    } else if (key == "element") {
+      if (w.size() != 3 || !count_ok(w[2])) fail(where + ": an element needs a name and a count the file could hold");
+    } else if (key == "property") {
+      if (!(w.size() == 3 || (w.size() == 5 && w[1] == "list"))) fail(where + ": malformed property");
+    } else {
+      fail(where + " is not a PLY header keyword");
+    }
+  }
+  fail("PLY header without end_header");
+}
+
 // --- Double-precision coordinates of ASCII files ----------------------------------------
 
 using FloatKey = std::array<float, 3>;
@@ -191,6 +248,7 @@ void read_triangle_mesh(const GeometryFile& g, std::vector<glm::dvec3>& points,
   // Step 1: parse. OpenMesh writes its reasons to its own error stream (stderr); capturing
   // them would mean reconnecting that process-wide stream, which is not thread-safe and
   // leaks in OpenMesh 9 (mostream::disconnect does not free its target).
+  check_header(g.file, ext, fail);
   PolyMesh mesh;
   if (!OpenMesh::IO::read_mesh(mesh, g.file.string())) fail("cannot be read as " + ext.substr(1) + " by OpenMesh");
   if (mesh.n_faces() == 0) fail("contains no faces");
