@@ -18,8 +18,10 @@ file(GLOB VST_MESH_GEOMETRY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR
 add_library(vst_mesh_geometry STATIC ${VST_MESH_GEOMETRY_SOURCES})
 target_link_libraries(vst_mesh_geometry PUBLIC vst_mesh_core
   PRIVATE vst_warnings CGAL::CGAL OpenMeshCore vst_tetgen Eigen3::Eigen spdlog::spdlog)
-# CGAL headers warn under -Wpedantic; keep our own warnings on our code only.
-target_compile_options(vst_mesh_geometry PRIVATE -Wno-pedantic)
+# CGAL headers warn under -Wpedantic, and GCC 12's -Wmaybe-uninitialized misfires inside
+# CGAL/boost::optional when AddressSanitizer instruments them (the sanitizer build treats
+# warnings as errors); keep our own warnings on our code only.
+target_compile_options(vst_mesh_geometry PRIVATE -Wno-pedantic -Wno-maybe-uninitialized)
 
 file(GLOB VST_MESH_STAGE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/stage/*.cpp)
 add_library(vst_mesh_stage STATIC ${VST_MESH_STAGE_SOURCES})
