@@ -24,7 +24,12 @@ if(VST_WERROR)
   target_compile_options(vst_warnings INTERFACE -Werror)
 endif()
 if(VST_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # GCC's flow-sensitive middle-end warnings misfire on sanitizer-instrumented code (inlined
+  # libstdc++ and CGAL: array-bounds, maybe-uninitialized, stringop-*, restrict); in this build
+  # they stay warnings, every other warning is an error (VST_WERROR).
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+                      -Wno-error=array-bounds -Wno-error=maybe-uninitialized -Wno-error=stringop-overflow
+                      -Wno-error=stringop-overread -Wno-error=restrict -Wno-error=free-nonheap-object)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(VST_FUZZ)

@@ -40,7 +40,9 @@ bool clip_to_cone(const glm::dvec3& o, const glm::dvec3& d, const glm::dvec3& c,
     const double r = -qc / qb;
     if (r > a && r < b) cuts[n++] = r;
   }
-  std::sort(cuts, cuts + n);
+  // Insertion sort of the n <= 4 cuts (std::sort here trips GCC 12's -Warray-bounds under ASan).
+  for (int i = 1; i < n; ++i)
+    for (int j = i; j > 0 && cuts[j - 1] > cuts[j]; --j) std::swap(cuts[j - 1], cuts[j]);
   double lo = b, hi = a;
   for (int i = 0; i + 1 < n; ++i) {
     const double m = 0.5 * (cuts[i] + cuts[i + 1]);
