@@ -85,6 +85,33 @@ void check_header(const std::filesystem::path& file, const std::string& ext, con
     words >> nv >> nf >> ne >> extra;
     if (!count_ok(nv) || !count_ok(nf) || !extra.empty())
       fail("OFF header counts are not whole numbers the file could hold");
+    // The body too: OpenMesh's OFF reader loops for ever on a face line with a negative vertex
+    // count (fuzzing). Vertices: 3 numbers; faces: n >= 3 indices, each in [0, vertices).
+    const long vertices = std::stol(nv), faces = std::stol(nf);
+    auto next_line = [&](std::string& l) {
+      while (std::getline(in, l)) {
+        const auto first = l.find_first_not_of(" \t\r");
+        if (first != std::string::npos && l[first] != '#') return true;
+      }
+      return false;
+    };
+    for (long i = 0; i < vertices; ++i) {
+      double x, y, z;
+      if (!next_line(line) || !(std::istringstream(line) >> x >> y >> z))
+        fail("OFF vertex " + std::to_string(i) + " is not three numbers");
+    }
+    for (long i = 0; i < faces; ++i) {
+      if (!next_line(line)) fail("OFF file ends before face " + std::to_string(i));
+      std::istringstream face(line);
+      long n = 0;
+      if (!(face >> n) || n < 3 || n > vertices)
+        fail("OFF face " + std::to_string(i) + " does not start with a vertex count in 3.." + nv);
+      for (long k = 0; k < n; ++k) {
+        long v = -1;
+        if (!(face >> v) || v < 0 || v >= vertices)
+          fail("OFF face " + std::to_string(i) + " has a vertex index outside 0.." + std::to_string(vertices - 1));
+      }
+    }
     return;
   }
   if (!std::getline(in, line) || line.rfind("ply", 0) != 0) fail("PLY file without the 'ply' magic line");
