@@ -96,8 +96,12 @@ void expect_outputs_complete(const fs::path& out, const std::string& when) {
       const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
       ASSERT_FALSE(text.empty()) << when << ": " << p;
       const char last = text.find_last_not_of(" \n") == std::string::npos ? ' ' : text[text.find_last_not_of(" \n")];
-      if (ext == ".json") EXPECT_EQ(last, '}') << when << ": " << p;
-      if (ext == ".xdmf") EXPECT_EQ(text.substr(text.find_last_not_of(" \n") - 6, 7), "</Xdmf>") << when << ": " << p;
+      if (ext == ".json") {
+        EXPECT_EQ(last, '}') << when << ": " << p;
+      }
+      if (ext == ".xdmf") {
+        EXPECT_EQ(text.substr(text.find_last_not_of(" \n") - 6, 7), "</Xdmf>") << when << ": " << p;
+      }
     }
   }
 }

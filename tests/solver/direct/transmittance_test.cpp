@@ -93,8 +93,11 @@ TEST(Transmittance, ObstructionBlocksExactlyAndWallTargetsAreReached) {
       if (std::abs(overlap) < 1e-9) continue;
       const bool hits = overlap > 0;
       const double t = tr(ScenePoint{a, -1, -1}, b)[0];
-      if (hits) EXPECT_EQ(t, 0.0);
-      else EXPECT_NEAR(t, std::exp(-beta * glm::length(b - a)), 1e-12);
+      if (hits) {
+        EXPECT_EQ(t, 0.0);
+      } else {
+        EXPECT_NEAR(t, std::exp(-beta * glm::length(b - a)), 1e-12);
+      }
       blocked += hits;
     }
     EXPECT_GT(blocked, 20);

@@ -34,12 +34,14 @@ TEST(DomStiff, OpticalThicknessPerCellFrom1e6To1e4) {
         EXPECT_GE(G, 0);
         EXPECT_LE(G, 4 * kPi * (1 + 1e-9));
       }
-      if (tau_cell >= 1e4)  // interior cells of an optically thick gas are at its blackbody
+      if (tau_cell >= 1e4) {  // interior cells of an optically thick gas are at its blackbody
         for (std::size_t t = 0; t < sc.domain.mesh.num_tets(); ++t) {
           const auto c = sc.domain.mesh.tet_centroid(t);
-          if (std::min({c.x, c.y, c.z, 1 - c.x, 1 - c.y, 1 - c.z}) > 0.25)
+          if (std::min({c.x, c.y, c.z, 1 - c.x, 1 - c.y, 1 - c.z}) > 0.25) {
             EXPECT_NEAR(r.frame.tet_fluence[t], 4 * kPi, 1e-3);
+          }
         }
+      }
     }
 }
 

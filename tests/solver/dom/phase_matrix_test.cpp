@@ -36,7 +36,9 @@ TEST(PhaseMatrix, ConservesEnergyAndAsymmetry) {
         EXPECT_NEAR(E, 1.0, 1e-10);
         EXPECT_NEAR(G, g, 1e-10);
       }
-      if (g >= 0.9) EXPECT_GT(pm.raw_energy_error, 0.5);  // the plain sampled matrix is far off
+      if (g >= 0.9) {
+        EXPECT_GT(pm.raw_energy_error, 0.5);  // the plain sampled matrix is far off
+      }
     }
 }
 

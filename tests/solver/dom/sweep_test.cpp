@@ -56,7 +56,9 @@ TEST(Sweep, OrderIsUpwindOnRegularAndJitteredMeshes) {
       lagged += o.lagged.size();
     }
     std::printf("jitter %.1f: %zu lagged faces over 80 directions\n", jitter, lagged);
-    if (jitter == 0) EXPECT_EQ(lagged, 0u);  // a Kuhn grid has no cycles
+    if (jitter == 0) {
+      EXPECT_EQ(lagged, 0u);  // a Kuhn grid has no cycles
+    }
   }
 }
 
