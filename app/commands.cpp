@@ -33,6 +33,13 @@ void check_overwrite(const Options& o, const Case& c, const fs::path& file) {
                 {file.string()});
 }
 
+// The case as every stage sees it ([fds] expanded), refused up front if it cannot fit in memory.
+Case load_checked_case(const Options& o) {
+  Case c = mesh::load_stage_case(o.case_file, o.overrides);
+  check_resources(c);
+  return c;
+}
+
 }  // namespace
 
 int cmd_check(const Options& o) {
@@ -75,8 +82,7 @@ int cmd_check(const Options& o) {
 }
 
 int cmd_mesh(const Options& o) {
-  const Case c = mesh::load_stage_case(o.case_file, o.overrides);
-  check_resources(c);
+  const Case c = load_checked_case(o);
   const fs::path out = output_dir(o, c);
   check_overwrite(o, c, out / "mesh.h5");
   ConsoleProgress progress(o.quiet);
@@ -97,8 +103,7 @@ mesh::MeshFile read_stage_mesh(const Case& c, const fs::path& out) {
 }
 
 int cmd_solve(const Options& o) {
-  const Case c = mesh::load_stage_case(o.case_file, o.overrides);
-  check_resources(c);
+  const Case c = load_checked_case(o);
   const fs::path out = output_dir(o, c);
   const mesh::MeshFile m = read_stage_mesh(c, out);
   check_overwrite(o, c, out / "solution.h5");
@@ -156,8 +161,7 @@ int project(const Options& o, const Case& c, const mesh::MeshFile& m, const solv
 }  // namespace
 
 int cmd_project(const Options& o) {
-  const Case c = mesh::load_stage_case(o.case_file, o.overrides);
-  check_resources(c);
+  const Case c = load_checked_case(o);
   const fs::path out = output_dir(o, c);
   const mesh::MeshFile m = read_stage_mesh(c, out);
   check_overwrite(o, c, out / "metrics.json");
@@ -166,8 +170,7 @@ int cmd_project(const Options& o) {
 }
 
 int cmd_run(const Options& o) {
-  const Case c = mesh::load_stage_case(o.case_file, o.overrides);
-  check_resources(c);
+  const Case c = load_checked_case(o);
   const fs::path out = output_dir(o, c);
   // Refuse up front, before any stage runs, if a result would be replaced without --overwrite.
   check_overwrite(o, c, out / "mesh.h5");
