@@ -14,6 +14,7 @@
 
 #include "mesh/error.h"
 #include "mesh/stage/mesh_stage.h"
+#include "solver/dom/angular_set.h"
 #include "solver/dom/dom_solver.h"
 #include "solver/lights/surface_emitter.h"
 #if !VST_SKIP_MONTECARLO
@@ -107,14 +108,28 @@ Rect rect_points(const Case& c, const SurfaceRegion& s) {
   return r;
 }
 
+// Distance from p along the unit direction d to the boundary of the box.
+double box_chord(const Box& box, const glm::dvec3& p, const glm::dvec3& d) {
+  double t = 1e300;
+  for (int a = 0; a < 3; ++a) {
+    if (d[a] > 1e-15) t = std::min(t, (box.hi[a] - p[a]) / d[a]);
+    if (d[a] < -1e-15) t = std::min(t, (box.lo[a] - p[a]) / d[a]);
+  }
+  return t;
+}
+
+int normal_axis(const glm::dvec3& inward) {
+  int axis = 0;
+  for (int a = 0; a < 3; ++a)
+    if (inward[a] != 0) axis = a;
+  return axis;
+}
+
 // q / sigma T^4 = (1/pi) ∫_hemisphere (1 - e^{-kappa r(w)}) cos th dw at a wall point of a
 // black box filled with isothermal gas, r(w) the chord to the opposite boundary (Modest, 3rd
 // ed., sec. 10.4). Gauss-Legendre in cos th (96) and azimuth (8 panels x 24).
 double box_gas_flux(const Box& box, const glm::dvec3& p, const glm::dvec3& inward, double kappa) {
-  int axis = 0;
-  for (int a = 0; a < 3; ++a)
-    if (inward[a] != 0) axis = a;
-  const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+  const int axis = normal_axis(inward), u = (axis + 1) % 3, v = (axis + 2) % 3;
   static const auto gm = optics::gauss_legendre(96);
   static const auto gp = optics::gauss_legendre(24);
   double sum = 0;
@@ -127,13 +142,23 @@ double box_gas_flux(const Box& box, const glm::dvec3& p, const glm::dvec3& inwar
         d[axis] = inward[axis] * mu;
         d[u] = st * std::cos(phi);
         d[v] = st * std::sin(phi);
-        double t = 1e300;
-        for (int a = 0; a < 3; ++a) {
-          if (d[a] > 1e-15) t = std::min(t, (box.hi[a] - p[a]) / d[a]);
-          if (d[a] < -1e-15) t = std::min(t, (box.lo[a] - p[a]) / d[a]);
-        }
-        sum += wm * wp * mu * -std::expm1(-kappa * t);
+        sum += wm * wp * mu * -std::expm1(-kappa * box_chord(box, p, d));
       }
+  }
+  return sum / kPi;
+}
+
+// The same flux with the DOM's own angular set and exact rays, (1/pi) sum_m w_m |s_m . n|
+// (1 - e^{-kappa r(-s_m)}) over the ordinates s_m arriving at the wall: what the DOM would give
+// with no spatial error, so ev.note can split the DOM's error into its angular part and the
+// rest (the spatial scheme on the tets).
+double box_gas_flux_ordinates(const dom::AngularSet& q, const Box& box, const glm::dvec3& p, const glm::dvec3& inward,
+                              double kappa) {
+  const int axis = normal_axis(inward);
+  double sum = 0;
+  for (std::size_t m = 0; m < q.size(); ++m) {
+    const double mu = -q.dir[m][axis] * inward[axis];  // > 0: propagating into the wall
+    if (mu > 0) sum += q.w[m] * mu * -std::expm1(-kappa * box_chord(box, p, -q.dir[m]));
   }
   return sum / kPi;
 }
@@ -150,8 +175,14 @@ Evaluation dom_plane_layer(const Case& c) {
     ev.computed.push_back(run.region_irradiance(c, name) / (kSigma * std::pow(T, 4)));
     ev.reference.push_back(1 - 2 * expint3(kappa * L));
   }
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "tau %.3g, exact %.6f, ", kappa * L, ev.reference[0]);
+  // Angular part: the set's ordinates with exact rays, chord L / mu in the infinite slab.
+  const dom::AngularSet q = dom::make_angular_set(c.solver.quadrature);
+  double ordinates = 0;
+  for (std::size_t m = 0; m < q.size(); ++m)
+    if (q.dir[m].x < 0) ordinates += q.w[m] * -q.dir[m].x * -std::expm1(kappa * L / q.dir[m].x);
+  char buf[128];
+  std::snprintf(buf, sizeof buf, "tau %.3g, exact %.6f, angular part (exact rays, same set) %+.2f %%, ", kappa * L,
+                ev.reference[0], 100 * (ordinates / kPi / ev.reference[0] - 1));
   ev.note = buf + run.note();
   return ev;
 }
@@ -159,24 +190,38 @@ Evaluation dom_plane_layer(const Case& c) {
 // Black cold cube with isothermal grey gas: mean flux over each [[surface]] region against the
 // exact region mean of box_gas_flux (4 x 4 Gauss points). The note gives the exact point value
 // at the floor centre next to the published one (0.0791532, 0.5537278, 0.9989395 at kappa L =
-// 0.1, 1, 10) as a check of the reference.
+// 0.1, 1, 10) as a check of the reference, and each region's signed error beside its angular
+// part (box_gas_flux_ordinates); the difference is the spatial scheme's, first order in the
+// tet size at the wall (mesh.surface_edge), so refining only max_tet_volume does not reduce it.
 Evaluation dom_black_box_gas(const Case& c) {
   const Box& box = single_enclosure(c);
   const double kappa = absorbing_kappa(c), T = c.medium.temperature;
   const DomRun run(c);
+  const dom::AngularSet q = dom::make_angular_set(c.solver.quadrature);
   Evaluation ev;
+  std::vector<double> ordinates;
   for (const auto& s : c.surfaces) {
     const Rect r = rect_points(c, s);
-    double ref = 0;
-    for (const auto& p : r.points) ref += box_gas_flux(box, p, r.inward, kappa);
+    double ref = 0, ord = 0;
+    for (const auto& p : r.points) {
+      ref += box_gas_flux(box, p, r.inward, kappa);
+      ord += box_gas_flux_ordinates(q, box, p, r.inward, kappa);
+    }
     ev.reference.push_back(ref / double(r.points.size()));
+    ordinates.push_back(ord / double(r.points.size()));
     ev.computed.push_back(run.region_irradiance(c, s.name) / (kSigma * std::pow(T, 4)));
   }
   const glm::dvec3 centre{0.5 * (box.lo.x + box.hi.x), 0.5 * (box.lo.y + box.hi.y), box.lo.z};
   char buf[96];
   std::snprintf(buf, sizeof buf, "tau %.3g, exact floor-centre point %.7f, ", kappa * (box.hi.x - box.lo.x),
                 box_gas_flux(box, centre, {0, 0, 1}, kappa));
-  ev.note = buf + run.note();
+  ev.note = buf;
+  for (std::size_t i = 0; i < c.surfaces.size(); ++i) {
+    std::snprintf(buf, sizeof buf, "%s %+.2f %% (angular %+.2f), ", c.surfaces[i].name.c_str(),
+                  100 * (ev.computed[i] / ev.reference[i] - 1), 100 * (ordinates[i] / ev.reference[i] - 1));
+    ev.note += buf;
+  }
+  ev.note += run.note();
   return ev;
 }
 
