@@ -94,6 +94,7 @@ MeshSettings read_mesh(TableReader r) {
   m.min_edge = r.positive("min_edge", m.min_edge);
   m.mass_extinction = r.positive("mass_extinction", m.mass_extinction);
   m.mapping_tolerance = r.in_range("mapping_tolerance", m.mapping_tolerance, 1e-12, 0.01);
+  m.tetgen_time_limit = r.non_negative("tetgen_time_limit", m.tetgen_time_limit);
   r.finish();
   return m;
 }

@@ -33,6 +33,7 @@ struct MeshSettings {
   double mass_extinction = 8700;    // m^2/kg, nominal K_m turning soot density into extinction
                                     //    for refinement only (optics come from the solver)
   double mapping_tolerance = 0.01;  // -, bound on the relative error of the medium mapping
+  double tetgen_time_limit = 0;     // s, wall-clock bound on TetGen; 0 = automatic (tetrahedralise.h)
   SourceLocation where;
 };
 

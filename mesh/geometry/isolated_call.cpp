@@ -7,11 +7,15 @@
 // block the child.
 #include "mesh/geometry/isolated_call.h"
 
+#include <poll.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <optional>
 #include <csignal>
 #include <cstdint>
 #include <cstdio>
@@ -19,6 +23,8 @@
 
 namespace vst::mesh {
 namespace {
+
+using Clock = std::chrono::steady_clock;
 
 bool write_all(int fd, const void* data, std::size_t size) {
   const char* p = static_cast<const char*>(data);
@@ -32,16 +38,23 @@ bool write_all(int fd, const void* data, std::size_t size) {
   return true;
 }
 
-std::vector<char> read_all(int fd) {
-  std::vector<char> bytes;
+// Reads fd to end of file. With a deadline, gives up when it passes (returns false).
+bool read_all(int fd, std::vector<char>& bytes, const std::optional<Clock::time_point>& deadline) {
   char buffer[1 << 16];
   for (;;) {
+    if (deadline) {
+      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(*deadline - Clock::now()).count();
+      if (left <= 0) return false;
+      pollfd p{fd, POLLIN, 0};
+      const int r = ::poll(&p, 1, int(std::min<long long>(left, 60'000)));
+      if (r < 0 && errno == EINTR) continue;
+      if (r == 0) continue;  // re-check the deadline
+    }
     const ssize_t n = ::read(fd, buffer, sizeof buffer);
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) break;
+    if (n <= 0) return true;
     bytes.insert(bytes.end(), buffer, buffer + n);
   }
-  return bytes;
 }
 
 void put(std::vector<char>& out, const void* data, std::size_t n) {
@@ -112,7 +125,7 @@ std::vector<char> error_bytes(const Error& e) {
 }  // namespace
 
 std::vector<char> call_isolated(const std::function<std::vector<char>()>& work, ErrorCategory crash_category,
-                                const std::string& what) {
+                                const std::string& what, double time_limit_s) {
   int fds[2];
   if (::pipe(fds) != 0) return work();
   std::fflush(nullptr);  // buffered output would otherwise be written twice
@@ -127,10 +140,20 @@ std::vector<char> call_isolated(const std::function<std::vector<char>()>& work, 
     child_main(fds[1], work);
   }
   ::close(fds[1]);
-  const std::vector<char> bytes = read_all(fds[0]);
+  std::optional<Clock::time_point> deadline;
+  if (time_limit_s > 0)
+    deadline = Clock::now() + std::chrono::milliseconds(static_cast<long long>(std::min(time_limit_s, 1e9) * 1000));
+  std::vector<char> bytes;
+  const bool finished = read_all(fds[0], bytes, deadline);
   ::close(fds[0]);
   int wstatus = 0;
+  if (!finished) ::kill(pid, SIGKILL);
   while (::waitpid(pid, &wstatus, 0) < 0 && errno == EINTR) {
+  }
+  if (!finished) {
+    char limit[32];
+    std::snprintf(limit, sizeof limit, "%g s", time_limit_s);
+    throw Error(crash_category, what + " did not finish within " + limit + " and was stopped");
   }
   if (WIFSIGNALED(wstatus)) {
     const int sig = WTERMSIG(wstatus);

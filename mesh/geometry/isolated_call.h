@@ -16,8 +16,11 @@ namespace vst::mesh {
 // Error(Internal). If the child dies (signal, or exit without a result) this throws
 // Error(crash_category, what + " crashed ..."). The child sees a copy of the parent's memory
 // at the time of the call; it must not rely on threads other than its own. Where fork()
-// fails, work() runs in this process.
+// fails, work() runs in this process (and no time limit applies).
+// time_limit_s > 0: a child still running after that many seconds (wall clock) is killed and
+// this throws Error(crash_category, what + " did not finish within ..."), so a library that
+// loops forever cannot hang vst.
 std::vector<char> call_isolated(const std::function<std::vector<char>()>& work, ErrorCategory crash_category,
-                                const std::string& what);
+                                const std::string& what, double time_limit_s = 0);
 
 }  // namespace vst::mesh

@@ -234,10 +234,19 @@ TetMesh tetrahedralise(const BoundarySurface& boundary, const MeshSettings& s, c
     r.face_markers.assign(out.trifacemarkerlist, out.trifacemarkerlist + std::size_t(out.numberoftrifaces));
     return serialise(r);
   };
-  const TetgenResult out =
-      deserialise(call_isolated(run_tetgen, ErrorCategory::Geometry,
-                                "TetGen (tetrahedralising the boundary of " + (s.where.file.empty() ? std::string("the case") : s.where.file) +
-                                    ", " + std::to_string(num_triangles) + " triangles, switches " + switches + ")"));
+  // TetGen 1.5.0's quality refinement can also loop forever (repairbadtets() on some
+  // near-degenerate surfaces: a 64-gon column in a remeshed room), so it runs under a time
+  // limit: the case's, or 300 s plus 1 ms per expected tet (a quality mesh's mean tet is about
+  // a third of the volume bound; TetGen makes 1e5 tets in ~2 s here, so this is generous).
+  const double time_limit = s.tetgen_time_limit > 0 ? s.tetgen_time_limit
+                                                     : 300.0 + 1e-3 * 3.0 * std::max(boundary.exact_volume, 0.0) / s.max_tet_volume;
+  const TetgenResult out = deserialise(call_isolated(
+      run_tetgen, ErrorCategory::Geometry,
+      "TetGen (tetrahedralising the boundary of " + (s.where.file.empty() ? std::string("the case") : s.where.file) + ", " +
+          std::to_string(num_triangles) + " triangles, switches " + switches +
+          "; TetGen 1.5.0 can fail on near-degenerate facets: a coarser curved surface, another mesh.surface_edge or "
+          "mesh.radius_edge_ratio may mesh)",
+      time_limit));
 
   // Step 3: faces on the PLC, and connected tet components through the other faces.
   const int num_tets = int(out.tets.size() / 4);

@@ -10,6 +10,8 @@
 #include <fstream>
 #include <numbers>
 #include <random>
+#include <thread>
+#include <chrono>
 
 #include "mesh/geometry/isolated_call.h"
 #include "mesh/geometry/tetrahedralise.h"
@@ -62,6 +64,32 @@ TEST(IsolatedCall, AVstErrorKeepsCategoryAndLocation) {
     EXPECT_EQ(e.where().line, 7);
     EXPECT_EQ(e.where().key, "mesh.x");
   }
+}
+
+TEST(IsolatedCall, AChildPastItsTimeLimitIsStoppedAndReported) {
+  const auto start = std::chrono::steady_clock::now();
+  const auto [category, message] = error_of([] {
+    call_isolated(
+        []() -> std::vector<char> {
+          for (;;) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        },
+        ErrorCategory::Geometry, "the looping library", 0.5);
+  });
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(category, ErrorCategory::Geometry);
+  EXPECT_NE(message.find("the looping library did not finish within 0.5 s"), std::string::npos) << message;
+  EXPECT_GE(seconds, 0.45);
+  EXPECT_LT(seconds, 30.0);  // stopped, not waited for
+}
+
+TEST(IsolatedCall, AChildWithinItsTimeLimitReturnsItsBytes) {
+  const std::vector<char> bytes = call_isolated(
+      [] {
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        return std::vector<char>(200000, 'x');  // larger than a pipe buffer
+      },
+      ErrorCategory::Geometry, "test", 60.0);
+  EXPECT_EQ(bytes.size(), 200000u);
 }
 
 // A closed regular n-gon prism, circumradius 0.5 m, z0..z1, as make_cylinder.py writes it.
@@ -138,6 +166,47 @@ TEST_F(PrismEnclosure, TetgenAbortIsAGeometryError) {
     EXPECT_NE(std::string(e.what()).find("TetGen"), std::string::npos) << e.what();
   }
   if (meshed) GTEST_SKIP() << "TetGen meshes this surface now; the abort path is covered by IsolatedCall";
+}
+
+// A 64-gon column (r 0.3 m) from floor to ceiling of a 6 x 4 x 3 m room, boundary remeshed
+// to 0.25 m: TetGen 1.5.0's quality refinement loops forever in repairbadtets() on this
+// surface (found 2026-12-15; > 10 min, no progress). Under a time limit that is a
+// vst::Error(Geometry) naming the case and the limit, and the test returns.
+TEST_F(PrismEnclosure, ALoopingTetgenIsStoppedByTheTimeLimit) {
+  Case c = test::room({0, 0, 0}, {6, 4, 3}, 0.5);
+  c.mesh.where = SourceLocation("column.toml", 3, 0, "mesh");
+  c.mesh.tetgen_time_limit = 5;
+  const fs::path obj = dir_ / "column64.obj";
+  {
+    std::ofstream s(obj);
+    s.precision(17);
+    const int n = 64;
+    for (const double z : {0.0, 3.0})
+      for (int k = 0; k < n; ++k)
+        s << "v " << 3 + 0.3 * std::cos(2 * std::numbers::pi * k / n) << ' ' << 2 + 0.3 * std::sin(2 * std::numbers::pi * k / n) << ' ' << z << '\n';
+    for (int k = 0; k < n; ++k) {
+      const int a = 1 + k, b = 1 + (k + 1) % n;
+      s << "f " << a << ' ' << b << ' ' << b + n << "\nf " << a << ' ' << b + n << ' ' << a + n << '\n';
+    }
+    for (int k = 1; k < n - 1; ++k) s << "f 1 " << k + 2 << ' ' << k + 1 << "\nf " << 1 + n << ' ' << k + 1 + n << ' ' << k + 2 + n << '\n';
+  }
+  GeometryFile g;
+  g.name = "column";
+  g.file = obj;
+  g.role = GeometryFile::Role::Obstruction;
+  g.material = "wall";
+  c.geometry.push_back(g);
+  const BoundarySurface b = build_boundary(c);
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    (void)tetrahedralise(b, c.mesh);
+    GTEST_SKIP() << "TetGen meshes this surface now; the time limit is covered by IsolatedCall";
+  } catch (const Error& e) {
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_EQ(e.category(), ErrorCategory::Geometry);
+    EXPECT_NE(std::string(e.what()).find("column.toml"), std::string::npos) << e.what();
+    EXPECT_LT(seconds, 60.0);
+  }
 }
 
 }  // namespace
