@@ -293,8 +293,17 @@ TetMesh tetrahedralise(const BoundarySurface& boundary, const MeshSettings& s, c
   std::vector<bool> keep(num_tets, false);
   for (int t = 0; t < num_tets; ++t) {
     const int root = find(t);
+    // Seen when TetGen 1.5.0 loses a facet in its recovery (a 64-gon column with fan-
+    // triangulated caps at surface_edge 2 m: one component of all 295,995 tets, 95,515 faces
+    // voting fluid and 61 solid), or for a boundary that is not consistently oriented.
     if (fluid_votes[root] > 0 && solid_votes[root] > 0)
-      throw Error(ErrorCategory::Geometry, "the tetrahedra cannot be classified as fluid or solid (boundary not consistently oriented?)");
+      throw Error(ErrorCategory::Geometry,
+                  "the tetrahedra cannot be classified as fluid or solid: one connected set of tets lies on the fluid side of " +
+                      std::to_string(fluid_votes[root]) + " boundary faces and on the solid side of " +
+                      std::to_string(solid_votes[root]) +
+                      " (TetGen lost a boundary facet of a near-degenerate surface, or the boundary is not consistently "
+                      "oriented); a coarser curved surface or another mesh.surface_edge may mesh",
+                  s.where);
     if (fluid_votes[root] == 0 && solid_votes[root] == 0)
       throw Error(ErrorCategory::Internal, "a tetrahedron component touches no boundary facet");
     keep[t] = fluid_votes[root] > 0;
