@@ -16,8 +16,13 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
 
 #include "mesh/error.h"
 #include "mesh/geometry/exact_boundary.h"
@@ -40,6 +45,9 @@ constexpr unsigned kRemeshIterations = 3;
 // The remeshed surface must enclose the exact volume up to round-off of the vertex
 // coordinates (vertices move only within their planes and along straight borders).
 constexpr double kVolumeTolerance = 1e-9;
+// Two boundary points closer than this (relative to the bounding-box diagonal) are one point
+// that rounding split in two (see merge_near_duplicates).
+constexpr double kNearDuplicate = 1e-9;
 
 double divergence_volume(const std::vector<glm::dvec3>& p, const std::vector<std::array<std::int32_t, 3>>& t) {
   double six_volume = 0;
@@ -62,10 +70,57 @@ bool is_fixed_corner(const Mesh& m, Vertex v, const Mesh::Property_map<Edge, boo
   return !(CGAL::collinear(a, b, c) && CGAL::collinear_are_strictly_ordered_along_line(a, b, c));
 }
 
+// Distinct exact points of the booleans can round to doubles 1e-17 m apart (a box's face
+// diagonal crossing a prism's vertical edge at a vertex: (0.5, 0, 0.3) and
+// (0.49999999999999994, 1.4e-17, 0.3)). TetGen 1.5.0 fails on such pairs (insphere_s()
+// assertions, lost facets), so they become one point: the lower index is kept, triangles
+// that degenerate (two equal corners: the slivers along the tiny edge) are dropped. Moves
+// the geometry by less than kNearDuplicate of its size; returns the number of merged points.
+std::size_t merge_near_duplicates(ExactBoundary& e) {
+  const std::size_t n = e.points.size();
+  if (n == 0) return 0;
+  glm::dvec3 lo = e.points[0], hi = e.points[0];
+  for (const auto& p : e.points) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  const double tiny = kNearDuplicate * glm::length(hi - lo);
+  std::vector<std::int32_t> order(n), root(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = root[i] = std::int32_t(i);
+  std::sort(order.begin(), order.end(), [&](std::int32_t a, std::int32_t b) { return e.points[a].x < e.points[b].x; });
+  auto find = [&](std::int32_t i) {
+    while (root[i] != i) i = root[i] = root[root[i]];
+    return i;
+  };
+  std::size_t merged = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n && e.points[order[j]].x - e.points[order[i]].x <= tiny; ++j) {
+      if (glm::length(e.points[order[j]] - e.points[order[i]]) > tiny) continue;
+      const std::int32_t a = find(order[i]), b = find(order[j]);
+      if (a == b) continue;
+      root[std::max(a, b)] = std::min(a, b);
+      ++merged;
+    }
+  if (merged == 0) return 0;
+  std::vector<std::array<std::int32_t, 3>> triangles;
+  std::vector<std::int32_t> groups;
+  for (std::size_t t = 0; t < e.triangles.size(); ++t) {
+    std::array<std::int32_t, 3> f = e.triangles[t];
+    for (auto& v : f) v = find(v);
+    if (f[0] == f[1] || f[1] == f[2] || f[0] == f[2]) continue;
+    triangles.push_back(f);
+    groups.push_back(e.triangle_group[t]);
+  }
+  e.triangles = std::move(triangles);
+  e.triangle_group = std::move(groups);
+  return merged;  // the merged points stay in e.points, unreferenced (dropped below)
+}
+
 }  // namespace
 
 BoundarySurface build_boundary(const Case& c) {
-  const ExactBoundary exact = build_exact_boundary(c);
+  ExactBoundary exact = build_exact_boundary(c);
+  merge_near_duplicates(exact);
   const double target_edge = c.mesh.surface_edge > 0 ? c.mesh.surface_edge : 0.5 * c.mesh.patch_size;
   if (!(target_edge > 0))
     throw Error(ErrorCategory::CaseFile, "mesh.patch_size and mesh.surface_edge must be positive", c.mesh.where);
@@ -81,6 +136,9 @@ BoundarySurface build_boundary(const Case& c) {
     group[f] = exact.triangle_group[i];
   }
   require(CGAL::is_closed(m), "the exact boundary is closed");
+  for (const Vertex v : m.vertices())
+    if (m.is_isolated(v)) m.remove_vertex(v);  // points merged into a near-duplicate
+  m.collect_garbage();
 
   // Step 2: constraints. Group borders are constrained edges and patch borders (both maps
   // given, so CGAL neither flips nor smooths across them); bending border vertices are fixed.

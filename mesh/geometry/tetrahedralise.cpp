@@ -5,6 +5,7 @@
 #include <tetgen.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -176,8 +177,39 @@ TetMesh tetrahedralise(const BoundarySurface& boundary, const MeshSettings& s, c
   const std::size_t num_triangles = boundary.triangles.size();
   require(num_triangles > 0 && boundary.triangle_surface.size() == num_triangles, "boundary surface is complete");
 
-  // Step 1: the PLC. One facet per boundary triangle, marked with its index + 1 (TetGen
-  // writes marker 0 for faces that lie on no facet).
+  // Step 1: the PLC, one facet per boundary triangle. Markers (TetGen writes 0 for faces on no
+  // facet): a triangle of an axis-aligned surface gets num_surfaces + 1 + its index, one of a
+  // slanted surface that surface + 1. TetGen merges adjacent facets of one marker that meet at
+  // more than facet_ang_tol (179.9 deg) and re-triangulates them. On an axis plane every
+  // vertex is exactly in the plane and the remeshed triangles stay as they are; on a slanted
+  // plane the remesher's vertices lie ~1e-17 m off it, and as separate facets those near-flat
+  // pairs sent TetGen 1.5.0's refinement into an endless loop or a failed assertion (a 64-gon
+  // column: > 10 min as separate facets, 0.6 s merged). Different surfaces (material, region
+  // and sign borders) never share a marker, so their borders stay.
+  const std::int32_t num_surfaces = 1 + *std::max_element(boundary.triangle_surface.begin(), boundary.triangle_surface.end());
+  std::vector<std::int32_t> representative(std::size_t(num_surfaces), -1);  // largest triangle
+  std::vector<double> largest(std::size_t(num_surfaces), -1.0);
+  for (std::size_t f = 0; f < num_triangles; ++f) {
+    const auto& t = boundary.triangles[f];
+    const double a = glm::length(glm::cross(boundary.points[t[1]] - boundary.points[t[0]], boundary.points[t[2]] - boundary.points[t[0]]));
+    const auto surface = std::size_t(boundary.triangle_surface[f]);
+    if (a > largest[surface]) {
+      largest[surface] = a;
+      representative[surface] = std::int32_t(f);
+    }
+  }
+  // Axis-aligned: one coordinate shared exactly by every vertex of the surface.
+  std::vector<std::array<char, 3>> on_axis_plane(std::size_t(num_surfaces), {1, 1, 1});
+  for (std::size_t f = 0; f < num_triangles; ++f) {
+    const auto surface = std::size_t(boundary.triangle_surface[f]);
+    const glm::dvec3& p0 = boundary.points[boundary.triangles[std::size_t(representative[surface])][0]];
+    for (const std::int32_t v : boundary.triangles[f])
+      for (int a = 0; a < 3; ++a) on_axis_plane[surface][std::size_t(a)] &= boundary.points[std::size_t(v)][a] == p0[a];
+  }
+  auto facet_marker = [&](std::size_t f) {
+    const auto& axis = on_axis_plane[std::size_t(boundary.triangle_surface[f])];
+    return axis[0] || axis[1] || axis[2] ? num_surfaces + 1 + int(f) : boundary.triangle_surface[f] + 1;
+  };
   tetgenio in;
   in.firstnumber = 0;
   in.numberofpoints = int(boundary.points.size());
@@ -196,19 +228,21 @@ TetMesh tetrahedralise(const BoundarySurface& boundary, const MeshSettings& s, c
     facet.polygonlist[0].numberofvertices = 3;
     facet.polygonlist[0].vertexlist = new int[3];
     for (int k = 0; k < 3; ++k) facet.polygonlist[0].vertexlist[k] = boundary.triangles[f][k];
-    in.facetmarkerlist[f] = int(f) + 1;
+    in.facetmarkerlist[f] = facet_marker(f);
   }
 
-  // Step 2: switches (TetGen manual, section 4.2): p = PLC, z = zero-based output,
-  // M = do not merge coplanar facets (that would erase material and region borders lying in
-  // one plane), Q = quiet, q = radius-edge ratio [/ minimum dihedral], a = maximum volume.
+  // Step 2: switches (TetGen manual, section 4.2): p = PLC, z = zero-based output, Q = quiet,
+  // q = radius-edge ratio [/ minimum dihedral], a = maximum volume. Not M: facets of one
+  // surface are merged (step 1); but close vertices are not (nomergevertex, half of what M
+  // sets): every vertex is an exact boundary point, and merging one would move the geometry.
   char switches[256];
   if (s.min_dihedral > 0)
-    std::snprintf(switches, sizeof switches, "pzMQq%.17g/%.17ga%.17g", s.radius_edge_ratio, s.min_dihedral, s.max_tet_volume);
+    std::snprintf(switches, sizeof switches, "pzQq%.17g/%.17ga%.17g", s.radius_edge_ratio, s.min_dihedral, s.max_tet_volume);
   else
-    std::snprintf(switches, sizeof switches, "pzMQq%.17ga%.17g", s.radius_edge_ratio, s.max_tet_volume);
+    std::snprintf(switches, sizeof switches, "pzQq%.17ga%.17g", s.radius_edge_ratio, s.max_tet_volume);
   tetgenbehavior behaviour;
   if (!behaviour.parse_commandline(switches)) throw Error(ErrorCategory::Internal, std::string("TetGen rejected switches ") + switches);
+  behaviour.nomergevertex = 1;
 
   // TetGen 1.5.0 (Debian's libtet) keeps its internal assert()s, and on a near-degenerate
   // surface it aborts or segfaults instead of returning an error code; in a child process
@@ -251,12 +285,17 @@ TetMesh tetrahedralise(const BoundarySurface& boundary, const MeshSettings& s, c
   // Step 3: faces on the PLC, and connected tet components through the other faces.
   const int num_tets = int(out.tets.size() / 4);
   const int* tet_vertices = out.tets.data();
-  std::unordered_map<FaceKey, std::int32_t, FaceKeyHash> triangle_of_face;  // PLC face -> boundary triangle
+  // PLC face -> its boundary triangle, or for a merged slanted surface that surface's
+  // representative triangle (the plane, material, region and surface are the surface's).
+  std::unordered_map<FaceKey, std::int32_t, FaceKeyHash> triangle_of_face;
   triangle_of_face.reserve(out.face_markers.size());
   for (std::size_t f = 0; f < out.face_markers.size(); ++f) {
     const int* v = out.faces.data() + 3 * f;
-    const int marker = out.face_markers[f];
-    if (marker >= 1 && std::size_t(marker) <= num_triangles) triangle_of_face[key_of(v[0], v[1], v[2])] = marker - 1;
+    const long marker = out.face_markers[f];
+    if (marker >= 1 && marker <= num_surfaces)
+      triangle_of_face[key_of(v[0], v[1], v[2])] = representative[std::size_t(marker - 1)];
+    else if (marker > num_surfaces && std::size_t(marker - num_surfaces - 1) < num_triangles)
+      triangle_of_face[key_of(v[0], v[1], v[2])] = std::int32_t(marker - num_surfaces - 1);
   }
   std::vector<std::int32_t> parent(num_tets);
   std::iota(parent.begin(), parent.end(), 0);
@@ -333,7 +372,6 @@ TetMesh tetrahedralise(const BoundarySurface& boundary, const MeshSettings& s, c
   for (const auto& [k, tri] : triangle_of_face)
     if (new_index[k.a] >= 0 && new_index[k.b] >= 0 && new_index[k.c] >= 0)
       triangle_of_kept_face[key_of(new_index[k.a], new_index[k.b], new_index[k.c])] = tri;
-  const std::int32_t num_surfaces = 1 + *std::max_element(boundary.triangle_surface.begin(), boundary.triangle_surface.end());
   mesh.patches.assign(std::size_t(num_surfaces), Patch{});
   std::vector<glm::dvec3> moment(std::size_t(num_surfaces), glm::dvec3(0));
   for (std::size_t b = 0; b < mesh.boundary_faces.size(); ++b) {

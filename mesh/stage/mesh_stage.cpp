@@ -3,12 +3,16 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <cfenv>
 #include <chrono>
 #include <cmath>
 #include <fstream>
 #include <limits>
 #include <glm/geometric.hpp>
 #include <sstream>
+#if defined(__SSE__)
+#include <xmmintrin.h>
+#endif
 
 #include "mesh/field/medium_mapping.h"
 #include "mesh/geometry/boundary.h"
@@ -84,6 +88,46 @@ GridField select_frames(GridField g, const std::vector<double>& wanted, const So
   return out;
 }
 
+// The mesh must be a function of the case alone, but the exact booleans' filters, the
+// remesher's constructions and TetGen all compute in the calling thread's floating-point
+// environment, which a library used earlier in the process may have changed (rounding
+// direction; flush-to-zero / denormals-are-zero in MXCSR). The stage runs under the default
+// environment and restores the caller's afterwards; a changed one is logged.
+class DefaultFloatingPoint {
+public:
+  DefaultFloatingPoint() {
+    std::fegetenv(&saved_);
+#if defined(__SSE__)
+    saved_csr_ = _mm_getcsr();
+    if ((saved_csr_ & ~kCsrFlags) != (kDefaultCsr & ~kCsrFlags))
+      spdlog::warn("mesh: the floating-point control word was {:#x} (flush-to-zero, denormals or rounding changed by an "
+                   "earlier library call); the mesh stage runs with the default {:#x}",
+                   saved_csr_, kDefaultCsr);
+#endif
+    if (std::fegetround() != FE_TONEAREST) spdlog::warn("mesh: the rounding direction was not to-nearest; reset for the mesh stage");
+    std::fesetenv(FE_DFL_ENV);
+#if defined(__SSE__)
+    _mm_setcsr(kDefaultCsr);
+#endif
+  }
+  ~DefaultFloatingPoint() {
+    std::fesetenv(&saved_);
+#if defined(__SSE__)
+    _mm_setcsr(saved_csr_);
+#endif
+  }
+  DefaultFloatingPoint(const DefaultFloatingPoint&) = delete;
+  DefaultFloatingPoint& operator=(const DefaultFloatingPoint&) = delete;
+
+private:
+  std::fenv_t saved_{};
+#if defined(__SSE__)
+  static constexpr unsigned kDefaultCsr = 0x1F80;  // all exceptions masked, to nearest, no FTZ / DAZ
+  static constexpr unsigned kCsrFlags = 0x3F;      // the sticky exception flags, not control bits
+  unsigned saved_csr_ = kDefaultCsr;
+#endif
+};
+
 }  // namespace
 
 Case load_stage_case(const fs::path& file, const std::vector<std::string>& overrides, std::vector<std::string>* notes) {
@@ -93,6 +137,7 @@ Case load_stage_case(const fs::path& file, const std::vector<std::string>& overr
 }
 
 MeshFile build_mesh(const Case& c, ProgressSink* progress) {
+  const DefaultFloatingPoint default_floating_point;
   const auto t_start = Clock::now();
   MeshFile out;
   std::vector<std::string> left_out;

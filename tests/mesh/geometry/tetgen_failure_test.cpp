@@ -1,7 +1,7 @@
-// A TetGen failure never kills vst: call_isolated() turns a crash (abort, segfault) of the
-// work it runs into vst::Error, and tetrahedralise() runs TetGen that way. Regression for the
-// 96-gon prism enclosure (validation/cases/zone_coaxial_disks) on which libtet 1.5.0 aborted
-// in fillcavity() (assertion `searchtet.tet != midface->tet'), killing vst without a message.
+// A TetGen failure never kills or hangs vst: call_isolated() turns a crash (abort, segfault)
+// of the work it runs into vst::Error and stops it at a time limit, and tetrahedralise() runs
+// TetGen that way. Regressions for the surfaces on which libtet 1.5.0 aborted or looped (a
+// remeshed 96-gon prism enclosure, prisms cut by boxes, a 64-gon column): they now mesh.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -152,30 +152,43 @@ void expect_mesh_or_geometry_error(const Case& c) {
 TEST_F(PrismEnclosure, Prism96NeverKillsTheProcess) { expect_mesh_or_geometry_error(prism_case(96)); }
 TEST_F(PrismEnclosure, Prism80NeverKillsTheProcess) { expect_mesh_or_geometry_error(prism_case(80)); }
 
-// The boundary surface whose TetGen run aborted before (plain 96-gon prism, remeshed to
-// 0.125 m): now a vst::Error(Geometry) that names the case and the TetGen run.
-TEST_F(PrismEnclosure, TetgenAbortIsAGeometryError) {
-  const Case c = prism_case(96);
+// Meshes c and checks that the tets fill the exact fluid volume.
+void expect_meshes_exactly(const Case& c) {
   const BoundarySurface b = build_boundary(c);
-  bool meshed = false;
-  try {
-    (void)tetrahedralise(b, c.mesh);
-    meshed = true;
-  } catch (const Error& e) {
-    EXPECT_EQ(e.category(), ErrorCategory::Geometry);
-    EXPECT_NE(std::string(e.what()).find("TetGen"), std::string::npos) << e.what();
+  const TetMesh m = tetrahedralise(b, c.mesh);
+  double volume = 0;
+  for (std::size_t t = 0; t < m.num_tets(); ++t) volume += m.tet_volume(t);
+  test::expect_relative_near(volume, b.exact_volume, 1e-9, "tet volume");
+  EXPECT_GT(m.num_tets(), 100u);
+}
+
+// The plain 96-gon prism remeshed to 0.125 m, on which TetGen aborted in fillcavity() while
+// each remeshed triangle was a facet of its own (the remesher's vertices lie ~1e-17 m off the
+// slanted side planes): with the triangles of a slanted surface merged into one facet it
+// meshes.
+TEST_F(PrismEnclosure, RemeshedPrism96Meshes) { expect_meshes_exactly(prism_case(96)); }
+
+// The 96-gon prism cut by two obstruction boxes: the booleans give a pair of points 5.7e-17 m
+// apart (a box face's diagonal crossing a prism edge) on which TetGen failed an insphere_s()
+// assertion for N = 32, 64, 80, 96; merged into one point the case meshes.
+TEST_F(PrismEnclosure, PrismCutByBoxesMeshes) {
+  for (const int n : {32, 96}) {
+    Case c = prism_case(n);
+    c.obstructions.push_back(test::box("a", {0.3, -0.1, 0.0}, {0.7, 0.1, 0.3}, "wall"));
+    c.obstructions.push_back(test::box("b", {-0.2, -0.2, 0.2}, {0.1, 0.15, 0.35}, "wall"));
+    SCOPED_TRACE("n = " + std::to_string(n));
+    expect_meshes_exactly(c);
   }
-  if (meshed) GTEST_SKIP() << "TetGen meshes this surface now; the abort path is covered by IsolatedCall";
 }
 
 // A 64-gon column (r 0.3 m) from floor to ceiling of a 6 x 4 x 3 m room, boundary remeshed
-// to 0.25 m: TetGen 1.5.0's quality refinement loops forever in repairbadtets() on this
-// surface (found 2026-12-15; > 10 min, no progress). Under a time limit that is a
-// vst::Error(Geometry) naming the case and the limit, and the test returns.
-TEST_F(PrismEnclosure, ALoopingTetgenIsStoppedByTheTimeLimit) {
+// to 0.25 m: as separate facets TetGen 1.5.0's quality refinement looped forever in
+// repairbadtets() on this surface (> 10 min, no progress); merged, it meshes in about a
+// second. The time limit must not be what ends it.
+TEST_F(PrismEnclosure, A64GonColumnMeshes) {
   Case c = test::room({0, 0, 0}, {6, 4, 3}, 0.5);
   c.mesh.where = SourceLocation("column.toml", 3, 0, "mesh");
-  c.mesh.tetgen_time_limit = 5;
+  c.mesh.tetgen_time_limit = 120;
   const fs::path obj = dir_ / "column64.obj";
   {
     std::ofstream s(obj);
@@ -196,17 +209,7 @@ TEST_F(PrismEnclosure, ALoopingTetgenIsStoppedByTheTimeLimit) {
   g.role = GeometryFile::Role::Obstruction;
   g.material = "wall";
   c.geometry.push_back(g);
-  const BoundarySurface b = build_boundary(c);
-  const auto start = std::chrono::steady_clock::now();
-  try {
-    (void)tetrahedralise(b, c.mesh);
-    GTEST_SKIP() << "TetGen meshes this surface now; the time limit is covered by IsolatedCall";
-  } catch (const Error& e) {
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    EXPECT_EQ(e.category(), ErrorCategory::Geometry);
-    EXPECT_NE(std::string(e.what()).find("column.toml"), std::string::npos) << e.what();
-    EXPECT_LT(seconds, 60.0);
-  }
+  expect_meshes_exactly(c);
 }
 
 }  // namespace
