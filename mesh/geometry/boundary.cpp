@@ -113,7 +113,71 @@ std::size_t merge_near_duplicates(ExactBoundary& e) {
   }
   e.triangles = std::move(triangles);
   e.triangle_group = std::move(groups);
-  return merged;  // the merged points stay in e.points, unreferenced (dropped below)
+  return merged;  // the merged points stay in e.points, unreferenced (canonicalise drops them)
+}
+
+// The exact booleans return the same triangles in an order that depends on the process's
+// heap (CGAL's box intersection breaks ties by box address), and TetGen's mesh depends on the
+// order of its input: the corridor gave 17,769 tets in a fresh process and 18,020 in every
+// later call of the same process. So points are renumbered by their coordinates
+// (lexicographic; unreferenced points dropped) and triangles ordered by their renumbered
+// corners (each rotated to start at its lowest corner, orientation kept). Returns the old
+// index of each triangle in the new order.
+std::vector<std::size_t> canonical_order(std::vector<glm::dvec3>& points, std::vector<std::array<std::int32_t, 3>>& triangles) {
+  std::vector<char> used(points.size(), 0);
+  for (const auto& t : triangles)
+    for (const std::int32_t v : t) used[std::size_t(v)] = 1;
+  std::vector<std::int32_t> by_position;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (used[i]) by_position.push_back(std::int32_t(i));
+  auto less = [&](std::int32_t a, std::int32_t b) {
+    const glm::dvec3 &p = points[std::size_t(a)], &q = points[std::size_t(b)];
+    if (p.x != q.x) return p.x < q.x;
+    if (p.y != q.y) return p.y < q.y;
+    if (p.z != q.z) return p.z < q.z;
+    return a < b;
+  };
+  std::sort(by_position.begin(), by_position.end(), less);
+  std::vector<std::int32_t> new_index(points.size(), -1);
+  std::vector<glm::dvec3> sorted_points(by_position.size());
+  for (std::size_t i = 0; i < by_position.size(); ++i) {
+    new_index[std::size_t(by_position[i])] = std::int32_t(i);
+    sorted_points[i] = points[std::size_t(by_position[i])];
+  }
+  points = std::move(sorted_points);
+  for (auto& t : triangles) {
+    for (auto& v : t) v = new_index[std::size_t(v)];
+    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+  }
+  std::vector<std::size_t> order(triangles.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return triangles[a] < triangles[b]; });
+  std::vector<std::array<std::int32_t, 3>> sorted_triangles(triangles.size());
+  for (std::size_t i = 0; i < order.size(); ++i) sorted_triangles[i] = triangles[order[i]];
+  triangles = std::move(sorted_triangles);
+  return order;
+}
+
+template <class T>
+void permute(std::vector<T>& values, const std::vector<std::size_t>& order) {
+  std::vector<T> out(order.size());
+  for (std::size_t i = 0; i < order.size(); ++i) out[i] = values[order[i]];
+  values = std::move(out);
+}
+
+// canonical_order for the exact boundary, with the groups renumbered by first use.
+void canonicalise(ExactBoundary& e) {
+  permute(e.triangle_group, canonical_order(e.points, e.triangles));
+  std::vector<std::int32_t> new_group(e.groups.size(), -1);
+  std::vector<ExactSurfaceGroup> groups;
+  for (auto& g : e.triangle_group) {
+    if (new_group[std::size_t(g)] < 0) {
+      new_group[std::size_t(g)] = std::int32_t(groups.size());
+      groups.push_back(e.groups[std::size_t(g)]);
+    }
+    g = new_group[std::size_t(g)];
+  }
+  e.groups = std::move(groups);
 }
 
 }  // namespace
@@ -121,6 +185,7 @@ std::size_t merge_near_duplicates(ExactBoundary& e) {
 BoundarySurface build_boundary(const Case& c) {
   ExactBoundary exact = build_exact_boundary(c);
   merge_near_duplicates(exact);
+  canonicalise(exact);
   const double target_edge = c.mesh.surface_edge > 0 ? c.mesh.surface_edge : 0.5 * c.mesh.patch_size;
   if (!(target_edge > 0))
     throw Error(ErrorCategory::CaseFile, "mesh.patch_size and mesh.surface_edge must be positive", c.mesh.where);
@@ -136,9 +201,6 @@ BoundarySurface build_boundary(const Case& c) {
     group[f] = exact.triangle_group[i];
   }
   require(CGAL::is_closed(m), "the exact boundary is closed");
-  for (const Vertex v : m.vertices())
-    if (m.is_isolated(v)) m.remove_vertex(v);  // points merged into a near-duplicate
-  m.collect_garbage();
 
   // Step 2: constraints. Group borders are constrained edges and patch borders (both maps
   // given, so CGAL neither flips nor smooths across them); bending border vertices are fixed.
@@ -179,6 +241,13 @@ BoundarySurface build_boundary(const Case& c) {
     out.triangle_region.push_back(exact.groups[g].region);
     out.triangle_surface.push_back(g);
   }
+
+  // The remesher's output order is deterministic for a canonical input, but sorting again
+  // makes TetGen's input independent of CGAL's internals.
+  const std::vector<std::size_t> order = canonical_order(out.points, out.triangles);
+  permute(out.triangle_material, order);
+  permute(out.triangle_region, order);
+  permute(out.triangle_surface, order);
 
   const double volume = divergence_volume(out.points, out.triangles);
   if (!(std::abs(volume - exact.volume) <= kVolumeTolerance * exact.volume))

@@ -8,6 +8,9 @@
 #include <fstream>
 #include <iterator>
 #include <glm/geometric.hpp>
+#if defined(__SSE__)
+#include <xmmintrin.h>
+#endif
 
 #include "mesh/io/grid_file.h"
 
@@ -140,4 +143,36 @@ TEST(MeshStage, CorridorWithGradedMediumRefinesWithoutTetGenFailure) {
     m = std::max(m, f.mesh.tet_volume(t));
   }
   EXPECT_LT(upper, lower) << "the smoke layer is not refined";
+}
+
+// The mesh is a function of the case alone: every call in one process gives the same mesh
+// (the exact booleans' triangle order depends on the heap, and TetGen's mesh on its input
+// order: the corridor gave 17,769 tets in the first call and 18,020 in later ones), and so
+// does a caller that left flush-to-zero, denormals-are-zero and round-towards-zero in MXCSR
+// (what some SIMD libraries set), which gets its control word back.
+TEST(MeshStage, MeshIsTheSameInEveryCallAndFloatingPointMode) {
+  const Case c = load_case(kCorridor);
+  const mesh::MeshFile reference = mesh::build_mesh(c);
+  auto expect_same = [&](const mesh::MeshFile& again) {
+    ASSERT_EQ(again.mesh.num_tets(), reference.mesh.num_tets());
+    ASSERT_EQ(again.mesh.points.size(), reference.mesh.points.size());
+    for (std::size_t i = 0; i < reference.mesh.points.size(); ++i) ASSERT_EQ(again.mesh.points[i], reference.mesh.points[i]) << i;
+    for (std::size_t t = 0; t < reference.mesh.num_tets(); ++t) ASSERT_EQ(again.mesh.tets[t], reference.mesh.tets[t]) << t;
+    EXPECT_EQ(again.mesh.patches.size(), reference.mesh.patches.size());
+  };
+  for (int k = 0; k < 2; ++k) {
+    SCOPED_TRACE("call " + std::to_string(k + 2));
+    expect_same(mesh::build_mesh(c));
+  }
+#if defined(__SSE__)
+  const unsigned saved = _mm_getcsr();
+  const unsigned changed = (saved | 0x8040u /* FTZ, DAZ */ | 0x6000u /* round toward zero */);
+  _mm_setcsr(changed);
+  const mesh::MeshFile again = mesh::build_mesh(c);
+  const unsigned after = _mm_getcsr();
+  _mm_setcsr(saved);
+  EXPECT_EQ(after & ~0x3Fu, changed & ~0x3Fu);  // the caller's mode restored (sticky flags aside)
+  SCOPED_TRACE("changed floating-point mode");
+  expect_same(again);
+#endif
 }
