@@ -131,7 +131,15 @@ void check_header(const std::filesystem::path& file, const std::string& ext, con
     } else if (key == "element") {
       if (w.size() != 3 || !count_ok(w[2])) fail(where + ": an element needs a name and a count the file could hold");
     } else if (key == "property") {
-      if (!(w.size() == 3 || (w.size() == 5 && w[1] == "list"))) fail(where + ": malformed property");
+      // The PLY scalar types only: OpenMesh spins and allocates gigabytes on a list whose type
+      // is garbage (fuzzing: 'property list uchar i\xff..\x89nt vertex_indices').
+      static const char* const kTypes[] = {"char",  "uchar",  "short",  "ushort", "int",     "uint",
+                                           "float", "double", "int8",   "uint8",  "int16",   "uint16",
+                                           "int32", "uint32", "float32", "float64"};
+      auto is_type = [](const std::string& t) { return std::find(std::begin(kTypes), std::end(kTypes), t) != std::end(kTypes); };
+      const bool scalar = w.size() == 3 && is_type(w[1]);
+      const bool list = w.size() == 5 && w[1] == "list" && is_type(w[2]) && is_type(w[3]);
+      if (!scalar && !list) fail(where + ": malformed property (expected 'property TYPE NAME' or 'property list TYPE TYPE NAME')");
     } else {
       fail(where + " is not a PLY header keyword");
     }

@@ -228,6 +228,11 @@ TEST_F(TriangleMeshFile, BrokenFilesAreRejectedNamingTheFile) {
   expect_rejected(geometry(dir_ / "missing.obj"), ErrorCategory::InputFile, "not found");
   expect_rejected(geometry(write("cube.3ds", "3ds")), ErrorCategory::InputFile, "unsupported");
   expect_rejected(geometry(write("garbage.ply", "ply\nthis is not a ply file\n")), ErrorCategory::InputFile, "not a PLY header keyword");  // checked before OpenMesh
+  // A list property whose type is garbage (OpenMesh spun and allocated 2 GB on it: fuzzing).
+  expect_rejected(geometry(write("bad_list_type.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                                                      "property float z\nelement face 1\nproperty list uchar i\xff\x89nt vertex_indices\n"
+                                                      "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")),
+                  ErrorCategory::InputFile, "malformed property");
   // A cube of quads.
   const std::string quads = "OFF\n8 6 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n0 0 1\n1 0 1\n0 1 1\n1 1 1\n"
                             "4 0 2 3 1\n4 4 5 7 6\n4 0 1 5 4\n4 2 6 7 3\n4 0 4 6 2\n4 1 3 7 5\n";
