@@ -7,6 +7,7 @@
 
 #include "app/progress_bar.h"
 #include "app/resource_check.h"
+#include "mesh/file_exists.h"
 #include "mesh/case.h"
 #include "mesh/error.h"
 #include "mesh/fds/fds_case.h"
@@ -30,7 +31,7 @@ fs::path output_dir(const Options& o, const Case& c) { return o.output_dir.empty
 // Rerunning into a folder that already holds a stage's result is explicit (--overwrite or
 // [output] overwrite = true), so nobody loses a finished result by repeating a command.
 void check_overwrite(const Options& o, const Case& c, const fs::path& file) {
-  if (fs::exists(file) && !o.overwrite && !c.output.overwrite)
+  if (file_exists(file, {file.string()}, ErrorCategory::Io) && !o.overwrite && !c.output.overwrite)
     throw Error(ErrorCategory::Io, "the output folder already holds this result; pass --overwrite to replace it",
                 {file.string()});
 }
@@ -94,7 +95,7 @@ int cmd_mesh(const Options& o) {
 
 mesh::MeshFile read_stage_mesh(const Case& c, const fs::path& out) {
   const fs::path mesh_path = out / "mesh.h5";
-  if (!fs::exists(mesh_path))
+  if (!file_exists(mesh_path, {mesh_path.string()}, ErrorCategory::Io))
     throw Error(ErrorCategory::InputFile, "no mesh.h5 in the output folder: run 'vst mesh' first", {mesh_path.string()});
   mesh::MeshFile m = mesh::read_mesh_file(mesh_path);
   // A mesh made from another version of the case would silently render the wrong scene.
@@ -124,10 +125,10 @@ namespace {
 std::optional<solver::SolutionFile> load_solution(const Case& c, const mesh::MeshFile& m, const fs::path& out) {
   const fs::path path = out / "solution.h5";
   if (c.solver.method == "none" || c.solver.method == "montecarlo") {
-    if (fs::exists(path)) spdlog::info("[solver] method = none: {} is not used", path.string());
+    if (file_exists(path, {path.string()}, ErrorCategory::Io)) spdlog::info("[solver] method = none: {} is not used", path.string());
     return std::nullopt;
   }
-  if (!fs::exists(path)) {
+  if (!file_exists(path, {path.string()}, ErrorCategory::Io)) {
     spdlog::warn("left out: multiply scattered and interreflected light — no solution.h5 (run 'vst solve'), so the "
                  "images hold direct light only (emission, single scattering, one diffuse reflection)");
     return std::nullopt;

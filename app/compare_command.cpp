@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "app/commands.h"
+#include "mesh/file_exists.h"
 #include "mesh/atomic_file.h"
 #include "mesh/error.h"
 #include "mesh/stage/mesh_stage.h"
@@ -19,7 +20,7 @@ int cmd_compare(const Options& o) {
   const Case c = mesh::load_stage_case(o.case_file, o.overrides);
   const fs::path out = o.output_dir.empty() ? c.output.dir : o.output_dir;
   const fs::path report = out / "compare.md";
-  if (fs::exists(report) && !o.overwrite && !c.output.overwrite)
+  if (file_exists(report, {report.string()}, ErrorCategory::Io) && !o.overwrite && !c.output.overwrite)
     throw Error(ErrorCategory::Io, "the output folder already holds this result; pass --overwrite to replace it",
                 {report.string()});
   refuse_overwrite_of_inputs(report, c.input_files());

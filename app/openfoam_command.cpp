@@ -6,6 +6,7 @@
 
 #include "app/commands.h"
 #include "app/resource_check.h"
+#include "mesh/file_exists.h"
 #include "mesh/atomic_file.h"
 #include "mesh/error.h"
 #include "mesh/stage/mesh_stage.h"
@@ -18,7 +19,7 @@ int cmd_openfoam_export(const Options& o, const OpenFoamOptions& f) {
   const Case c = mesh::load_stage_case(o.case_file, o.overrides);
   check_resources(c);
   refuse_overwrite_of_inputs(f.dir, {o.case_file});
-  if (std::filesystem::exists(f.dir / "constant" / "polyMesh" / "owner") && !o.overwrite)
+  if (const auto owner = f.dir / "constant" / "polyMesh" / "owner"; file_exists(owner, {owner.string()}, ErrorCategory::Io) && !o.overwrite)
     throw Error(ErrorCategory::Io, "the folder already holds an OpenFOAM mesh; pass --overwrite to replace it", {f.dir.string()});
   const mesh::MeshFile file = mesh::build_mesh(c);
   validation::openfoam::ExportSettings s;

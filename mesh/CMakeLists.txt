@@ -30,7 +30,7 @@ target_link_libraries(vst_mesh_stage PUBLIC vst_mesh_core vst_mesh_field vst_mes
 
 file(GLOB VST_MESH_FDS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fds/*.cpp)
 add_library(vst_mesh_fds STATIC ${VST_MESH_FDS_SOURCES})
-target_link_libraries(vst_mesh_fds PUBLIC vst_mesh_core vst_mesh_field PRIVATE vst_warnings)
+target_link_libraries(vst_mesh_fds PUBLIC vst_mesh_core vst_mesh_field PRIVATE vst_warnings fmt::fmt)
 
 add_library(vst_mesh INTERFACE)
 target_link_libraries(vst_mesh INTERFACE vst_mesh_core vst_mesh_field vst_mesh_io vst_mesh_geometry vst_mesh_stage vst_mesh_fds)

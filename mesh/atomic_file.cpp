@@ -38,12 +38,17 @@ void remove_stale_temporaries(const fs::path& dir, const std::string& prefix) {
 
 }  // namespace
 
+void create_folder(const fs::path& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw Error(ErrorCategory::Io, "cannot create folder '" + dir.string() + "': " + ec.message(), {dir.string()});
+}
+
 void write_atomically(const fs::path& path, const std::function<void(const fs::path&)>& write) {
   static std::atomic<unsigned> counter{0};
   fs::path dir = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+  create_folder(dir);
   std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw Error(ErrorCategory::Io, "cannot create folder '" + dir.string() + "': " + ec.message());
   // The temporary lives beside the target so that the rename stays on one file system.
   // (Built with += : GCC 12 gives a false -Wrestrict on a chain of operator+ here.)
   std::string name = ".";

@@ -14,6 +14,9 @@ namespace vst {
 void write_atomically(const std::filesystem::path& path,
                       const std::function<void(const std::filesystem::path& tmp)>& write);
 
+// Creates `dir` and its parents; a failure is vst::Error(Io) naming the folder.
+void create_folder(const std::filesystem::path& dir);
+
 // Text convenience.
 void write_text_atomically(const std::filesystem::path& path, const std::string& text);
 

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "mesh/case_reader.h"
+#include "mesh/file_exists.h"
 
 namespace vst {
 namespace fs = std::filesystem;
@@ -122,7 +123,7 @@ GeometryFile read_geometry(TableReader r, const fs::path& folder) {
   if (ext != ".obj" && ext != ".ply" && ext != ".stl" && ext != ".off" && ext != ".OBJ" && ext != ".PLY" &&
       ext != ".STL" && ext != ".OFF")
     r.fail("file", "unsupported mesh format '" + ext + "' (use .obj, .ply, .stl or .off)");
-  if (!fs::exists(g.file)) r.fail("file", "file not found: " + g.file.string());
+  if (!file_exists(g.file, r.where("file"))) r.fail("file", "file not found: " + g.file.string());
   g.role = r.choice("role", "obstruction", {"obstruction", "enclosure"}) == "enclosure"
                ? GeometryFile::Role::Enclosure : GeometryFile::Role::Obstruction;
   g.material = r.string("material", "default");
@@ -157,7 +158,7 @@ Material read_material(TableReader r, const fs::path& folder) {
   m.luminance = r.non_negative("luminance", m.luminance);
   m.color = r.rgb_non_negative("color", m.color);
   m.texture = r.file_path("texture", folder);
-  if (!m.texture.empty() && !fs::exists(m.texture)) r.fail("texture", "file not found: " + m.texture.string());
+  if (!m.texture.empty() && !file_exists(m.texture, r.where("texture"))) r.fail("texture", "file not found: " + m.texture.string());
   m.open = r.boolean("open", m.open);
   m.open_luminance = r.rgb_non_negative("open_luminance", m.open_luminance);
   m.emissivity = r.in_range("emissivity", m.emissivity, 0.0, 1.0);
@@ -189,7 +190,7 @@ Light read_light(TableReader r, const fs::path& folder) {
     l.type = type == "ies" ? Light::Type::Ies : Light::Type::Eulumdat;
     if (!r.has("file")) r.fail("", "missing required key 'file'");
     l.file = r.file_path("file", folder);
-    if (!fs::exists(l.file)) r.fail("file", "file not found: " + l.file.string());
+    if (!file_exists(l.file, r.where("file"))) r.fail("file", "file not found: " + l.file.string());
     l.direction = r.vec3("direction", l.direction);
     l.up = r.vec3("up", l.up);
     l.multiplier = r.positive("multiplier", l.multiplier);
@@ -244,7 +245,7 @@ MediumSettings read_medium(TableReader r, const fs::path& folder) {
     m.quantity = q == "soot_density" ? MediumSettings::Quantity::SootDensity : MediumSettings::Quantity::Extinction;
     if (!r.has("file")) r.fail("", "missing required key 'file' (the FDS run's .smv)");
     m.file = r.file_path("file", folder);
-    if (!fs::exists(m.file)) r.fail("file", "file not found: " + m.file.string());
+    if (!file_exists(m.file, r.where("file"))) r.fail("file", "file not found: " + m.file.string());
     if (m.file.extension() != ".smv") r.fail("file", "an FDS medium is read through the run's .smv file");
     m.frames = r.numbers("frames");
     m.frame_step = r.non_negative("frame_step", 0);
@@ -262,7 +263,7 @@ MediumSettings read_medium(TableReader r, const fs::path& folder) {
   } else if (m.type == MediumSettings::Type::Grid) {
     if (!r.has("file")) r.fail("", "missing required key 'file'");
     m.file = r.file_path("file", folder);
-    if (!fs::exists(m.file)) r.fail("file", "file not found: " + m.file.string());
+    if (!file_exists(m.file, r.where("file"))) r.fail("file", "file not found: " + m.file.string());
     m.frames = r.numbers("frames");
   }
   m.mass_extinction = r.positive("mass_extinction", m.mass_extinction);
@@ -278,7 +279,7 @@ FdsSettings read_fds(TableReader r, const fs::path& folder, const std::string& f
   f.where = r.where();
   if (!r.has("file")) r.fail("", "missing required key 'file' (the FDS run's .smv)");
   f.smv = r.file_path("file", folder);
-  if (!fs::exists(f.smv)) r.fail("file", "file not found: " + f.smv.string());
+  if (!file_exists(f.smv, r.where("file"))) r.fail("file", "file not found: " + f.smv.string());
   f.material = r.string("material", f.material);
   f.open_material = r.string("open_material", "");
   if (const toml::node* n = r.consume("rule")) {

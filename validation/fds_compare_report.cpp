@@ -299,7 +299,7 @@ std::string compare_markdown(const CompareResult& r, const Case& c) {
 }
 
 void write_compare_outputs(const CompareResult& r, const Case& c, const std::filesystem::path& dir) {
-  std::filesystem::create_directories(dir);
+  create_folder(dir);
   const mesh::TetMesh& m = r.file.mesh;
   for (const FrameReport& fr : r.frames) {
     std::vector<vtk::CellField> gas{{"G_fds", {}}, {"kappa", fr.fields.kappa}, {"T", fr.fields.temperature}};

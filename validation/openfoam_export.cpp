@@ -48,7 +48,7 @@ std::string header(const std::string& cls, const std::string& object, const std:
 
 void write(const fs::path& dir, const std::string& rel, const std::string& text) {
   const fs::path p = dir / rel;
-  fs::create_directories(p.parent_path());
+  create_folder(p.parent_path());
   write_text_atomically(p, text);
 }
 
@@ -106,7 +106,16 @@ void write_poly_mesh(const fs::path& dir, const PolyMesh& m) {
                            "  nFaces:" + std::to_string(m.faces.size()) + "  nInternalFaces:" + std::to_string(m.num_internal());
   const std::string loc = "constant/polyMesh";
   std::string s = header("vectorField", "points", loc) + std::to_string(m.points.size()) + "\n(\n";
-  for (const auto& p : m.points) s += "(" + num(p.x) + " " + num(p.y) + " " + num(p.z) + ")\n";
+  // Appended piece by piece: GCC 12 gives a false -Wrestrict on the chain "(" + num(x) + ...
+  for (const auto& p : m.points) {
+    s += '(';
+    s += num(p.x);
+    s += ' ';
+    s += num(p.y);
+    s += ' ';
+    s += num(p.z);
+    s += ")\n";
+  }
   write(dir, loc + "/points", s + ")\n");
   s = header("faceList", "faces", loc) + std::to_string(m.faces.size()) + "\n(\n";
   for (const auto& f : m.faces) s += "3(" + std::to_string(f[0]) + " " + std::to_string(f[1]) + " " + std::to_string(f[2]) + ")\n";
@@ -240,7 +249,7 @@ ExportSummary export_case(const Case& c, const mesh::MeshFile& file, const fs::p
   std::vector<int> face_group(m.boundary_faces.size());
   for (std::size_t b = 0; b < face_group.size(); ++b) face_group[b] = g.of_vst_patch[std::size_t(m.boundary_face_patch[b])];
   const PolyMesh pm = make_poly_mesh(m, face_group, g.names);
-  fs::create_directories(dir);
+  create_folder(dir);
   write_poly_mesh(dir, pm);
   mesh::write_mesh_file(dir / "vst", file);
 

@@ -2,6 +2,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <fmt/format.h>
+
 #include "mesh/fds/smv_sections.h"
 
 namespace vst::mesh::fds::detail {
@@ -77,7 +79,8 @@ void parse_trn(SmvLines& in, int axis, SmvCase& c) {
   const int n = axis_cells(m, axis);
   for (int i = 0; i <= n; ++i) {
     const auto v = numbers(in, 2, std::string(name) + " node line (i x)");
-    if (v[0] != i) in.fail(std::string(name) + " node index " + std::to_string(int(v[0])) + ", expected " + std::to_string(i));
+    // The index is echoed as read (%g): it may be any finite double, far outside int.
+    if (v[0] != i) in.fail(fmt::format("{} node index {:g}, expected {}", name, v[0], i));
     if (!nodes.empty() && !(v[1] > nodes.back())) in.fail(std::string(name) + " node coordinates do not increase");
     nodes.push_back(v[1]);
   }

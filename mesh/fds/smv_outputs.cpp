@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "mesh/fds/smv_sections.h"
+#include "mesh/file_exists.h"
 
 namespace vst::mesh::fds::detail {
 namespace {
@@ -87,8 +88,9 @@ void parse_smoke3d(SmvLines& in, const std::string& head, bool has_mass_extincti
   read_file_and_labels(in, c, e, t[0]);
   // Smokeview finds the density file by swapping .s3d for .s3dd (FDS >= 6.10).
   const std::string s3dd = e.file + "d";
-  if (std::filesystem::exists(s3dd)) e.density_file = s3dd;
-  if (std::filesystem::exists(e.file + ".sz")) e.size_file = e.file + ".sz";
+  const SourceLocation here{in.path(), e.line + 1};  // the line naming the file
+  if (file_exists(s3dd, here)) e.density_file = s3dd;
+  if (file_exists(e.file + ".sz", here)) e.size_file = e.file + ".sz";
   c.smoke3d.push_back(std::move(e));
 }
 

@@ -190,7 +190,7 @@ void write_solution_file(const fs::path& folder, const SolutionFile& s, const me
   require(s.band_names.size() == std::size_t(s.solution.num_bands()), "solution file: one name per band");
   require(s.solution.num_tets() == m.mesh.num_tets() && s.solution.num_patches() == m.mesh.patches.size(),
           "solution file: solution of another mesh");
-  fs::create_directories(folder);
+  create_folder(folder);
   const fs::path h5_path = folder / kH5Name, xdmf_path = folder / kXdmfName;
   const std::string xdmf = xdmf_text(s, m);
   bool xdmf_placed = false;

@@ -231,5 +231,25 @@ TEST(FdsSmv, FileCutInsideAKeywordIsAnError) {
   }
 }
 
+TEST(FdsSmv, NodeIndexBeyondIntIsAnError) {
+  // A TRNX node index of 4e53 was converted to int for the message (undefined behaviour,
+  // found by the fuzzer); it is echoed as read.
+  const auto path = edited_smv("vst_fds_trn_index.smv", "    3       0.30000\n", "    4.11111e53       0.30000\n");
+  const Error e = expect_error([&] { read_smv(path); });
+  EXPECT_EQ(e.category(), ErrorCategory::InputFile);
+  EXPECT_NE(std::string(e.what()).find("node index 4.11111e+53, expected 3"), std::string::npos) << e.what();
+}
+
+TEST(FdsSmv, OutputFileNameLongerThanTheSystemAllowsIsAnError) {
+  // The reader looks for the .s3dd and .sz files beside a SMOKF3D file; a name the system
+  // cannot look up (here 300 characters, NAME_MAX 255) was a std::filesystem_error
+  // (found by the fuzzer in CI) and is now an InputFile error at the line naming the file.
+  const auto path = edited_smv("vst_fds_long_name.smv", " box_tiny_1_1.s3d\n", " " + std::string(300, 'b') + ".s3d\n");
+  const Error e = expect_error([&] { read_smv(path); });
+  EXPECT_EQ(e.category(), ErrorCategory::InputFile);
+  EXPECT_EQ(e.where().file, path);
+  EXPECT_EQ(e.where().line, 266);
+}
+
 }  // namespace
 }  // namespace vst::mesh::fds
