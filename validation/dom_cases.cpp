@@ -22,6 +22,7 @@
 #endif
 #include "solver/optics/quadrature.h"
 #include "solver/stage/frame_problem.h"
+#include "validation/black_box_flux.h"
 #include "validation/ray_effect.h"
 #include "validation/scene.h"
 #include "validation/validate.h"
@@ -108,61 +109,6 @@ Rect rect_points(const Case& c, const SurfaceRegion& s) {
   return r;
 }
 
-// Distance from p along the unit direction d to the boundary of the box.
-double box_chord(const Box& box, const glm::dvec3& p, const glm::dvec3& d) {
-  double t = 1e300;
-  for (int a = 0; a < 3; ++a) {
-    if (d[a] > 1e-15) t = std::min(t, (box.hi[a] - p[a]) / d[a]);
-    if (d[a] < -1e-15) t = std::min(t, (box.lo[a] - p[a]) / d[a]);
-  }
-  return t;
-}
-
-int normal_axis(const glm::dvec3& inward) {
-  int axis = 0;
-  for (int a = 0; a < 3; ++a)
-    if (inward[a] != 0) axis = a;
-  return axis;
-}
-
-// q / sigma T^4 = (1/pi) ∫_hemisphere (1 - e^{-kappa r(w)}) cos th dw at a wall point of a
-// black box filled with isothermal gas, r(w) the chord to the opposite boundary (Modest, 3rd
-// ed., sec. 10.4). Gauss-Legendre in cos th (96) and azimuth (8 panels x 24).
-double box_gas_flux(const Box& box, const glm::dvec3& p, const glm::dvec3& inward, double kappa) {
-  const int axis = normal_axis(inward), u = (axis + 1) % 3, v = (axis + 2) % 3;
-  static const auto gm = optics::gauss_legendre(96);
-  static const auto gp = optics::gauss_legendre(24);
-  double sum = 0;
-  for (std::size_t i = 0; i < gm.x.size(); ++i) {
-    const double mu = 0.5 * (gm.x[i] + 1), wm = 0.5 * gm.w[i], st = std::sqrt(1 - mu * mu);
-    for (int panel = 0; panel < 8; ++panel)
-      for (std::size_t j = 0; j < gp.x.size(); ++j) {
-        const double phi = (panel + 0.5 * (gp.x[j] + 1)) * kPi / 4, wp = 0.5 * gp.w[j] * kPi / 4;
-        glm::dvec3 d(0);
-        d[axis] = inward[axis] * mu;
-        d[u] = st * std::cos(phi);
-        d[v] = st * std::sin(phi);
-        sum += wm * wp * mu * -std::expm1(-kappa * box_chord(box, p, d));
-      }
-  }
-  return sum / kPi;
-}
-
-// The same flux with the DOM's own angular set and exact rays, (1/pi) sum_m w_m |s_m . n|
-// (1 - e^{-kappa r(-s_m)}) over the ordinates s_m arriving at the wall: what the DOM would give
-// with no spatial error, so ev.note can split the DOM's error into its angular part and the
-// rest (the spatial scheme on the tets).
-double box_gas_flux_ordinates(const dom::AngularSet& q, const Box& box, const glm::dvec3& p, const glm::dvec3& inward,
-                              double kappa) {
-  const int axis = normal_axis(inward);
-  double sum = 0;
-  for (std::size_t m = 0; m < q.size(); ++m) {
-    const double mu = -q.dir[m][axis] * inward[axis];  // > 0: propagating into the wall
-    if (mu > 0) sum += q.w[m] * mu * -std::expm1(-kappa * box_chord(box, p, -q.dir[m]));
-  }
-  return sum / kPi;
-}
-
 // Plane layer: isothermal grey gas between two cold black plates x = 0 and x = L, mirror side
 // walls (an infinite slab). Exact: q / sigma T^4 = 1 - 2 E_3(kappa L) (Modest, 3rd ed., eq. 14.48 with
 // no wall emission).
@@ -188,9 +134,9 @@ Evaluation dom_plane_layer(const Case& c) {
 }
 
 // Black cold cube with isothermal grey gas: mean flux over each [[surface]] region against the
-// exact region mean of box_gas_flux (4 x 4 Gauss points). The note gives the exact point value
-// at the floor centre next to the published one (0.0791532, 0.5537278, 0.9989395 at kappa L =
-// 0.1, 1, 10) as a check of the reference, and each region's signed error beside its angular
+// exact region mean of box_gas_flux (4 x 4 Gauss points). The note gives the reference's value
+// at the floor centre beside the edge-split integral (0.0791532, 0.5537278, 0.9989395 at kappa
+// L = 0.1, 1, 10) as a check of the reference, and each region's signed error beside its angular
 // part (box_gas_flux_ordinates); the difference is the spatial scheme's, first order in the
 // tet size at the wall (mesh.surface_edge), so refining only max_tet_volume does not reduce it.
 Evaluation dom_black_box_gas(const Case& c) {
@@ -205,16 +151,17 @@ Evaluation dom_black_box_gas(const Case& c) {
     double ref = 0, ord = 0;
     for (const auto& p : r.points) {
       ref += box_gas_flux(box, p, r.inward, kappa);
-      ord += box_gas_flux_ordinates(q, box, p, r.inward, kappa);
+      ord += box_gas_flux_ordinates(q.dir, q.w, box, p, r.inward, kappa);
     }
     ev.reference.push_back(ref / double(r.points.size()));
     ordinates.push_back(ord / double(r.points.size()));
     ev.computed.push_back(run.region_irradiance(c, s.name) / (kSigma * std::pow(T, 4)));
   }
   const glm::dvec3 centre{0.5 * (box.lo.x + box.hi.x), 0.5 * (box.lo.y + box.hi.y), box.lo.z};
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "tau %.3g, exact floor-centre point %.7f, ", kappa * (box.hi.x - box.lo.x),
-                box_gas_flux(box, centre, {0, 0, 1}, kappa));
+  char buf[128];
+  const double L = box.hi.x - box.lo.x;
+  std::snprintf(buf, sizeof buf, "tau %.3g, reference at the floor centre %.7f (edge-split integral %.7f), ", kappa * L,
+                box_gas_flux(box, centre, {0, 0, 1}, kappa), cube_centre_flux(kappa, L));
   ev.note = buf;
   for (std::size_t i = 0; i < c.surfaces.size(); ++i) {
     std::snprintf(buf, sizeof buf, "%s %+.2f %% (angular %+.2f), ", c.surfaces[i].name.c_str(),

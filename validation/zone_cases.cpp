@@ -14,6 +14,7 @@
 #include "mesh/stage/mesh_stage.h"
 #include "solver/stage/frame_problem.h"
 #include "solver/zone/zone_solver.h"
+#include "validation/black_box_flux.h"
 #include "validation/scene.h"
 #include "validation/validate.h"
 
@@ -234,53 +235,6 @@ Evaluation zone_isothermal_enclosure(const Case& c) {
   return ev;
 }
 
-// Gauss-Legendre nodes and weights on [0, 1] (Newton on P_n).
-void gauss_legendre(int n, std::vector<double>& x, std::vector<double>& w) {
-  x.resize(std::size_t(n));
-  w.resize(std::size_t(n));
-  for (int i = 0; i < n; ++i) {
-    double t = std::cos(kPi * (i + 0.75) / (n + 0.5)), dp = 0;
-    for (int it = 0; it < 100; ++it) {
-      double p0 = 1, p1 = t;
-      for (int k = 2; k <= n; ++k) {
-        const double p2 = ((2 * k - 1) * t * p1 - (k - 1) * p0) / k;
-        p0 = p1;
-        p1 = p2;
-      }
-      dp = n * (t * p1 - p0) / (t * t - 1);
-      const double dt = p1 / dp;
-      t -= dt;
-      if (std::abs(dt) < 1e-16) break;
-    }
-    x[std::size_t(i)] = 0.5 * (1 - t);
-    w[std::size_t(i)] = 1.0 / ((1 - t * t) * dp * dp);
-  }
-}
-
-// Exact flux at the centre of a wall of a black cube (edge L, cold walls) filled with an
-// isothermal grey absorbing gas of absorption kappa: q / (sigma T^4) = (1/pi) ∫_2pi (1 -
-// e^{-kappa s(w)}) cos th dw, s the chord to the far walls. By symmetry 8 sectors of azimuth
-// phi in [0, pi/4]; in each the chord ends on the opposite wall (s = L / cos th) for th below
-// the edge angle tan th* = (L/2) / (L cos phi), on the side wall (s = L/2 / (sin th cos phi))
-// above it. Both pieces are smooth: Gauss-Legendre 96 x 96 per piece gives ~1e-12.
-double cube_centre_flux(double kappa, double L) {
-  std::vector<double> x, w;
-  gauss_legendre(96, x, w);
-  double q = 0;
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    const double phi = 0.25 * kPi * x[i], wphi = 0.25 * kPi * w[i];
-    const double th_edge = std::atan(0.5 / std::cos(phi));
-    for (std::size_t j = 0; j < x.size(); ++j) {
-      const double t1 = th_edge * x[j];
-      q += wphi * th_edge * w[j] * (1 - std::exp(-kappa * L / std::cos(t1))) * std::cos(t1) * std::sin(t1);
-      const double t2 = th_edge + (0.5 * kPi - th_edge) * x[j];
-      const double s2 = 0.5 * L / (std::sin(t2) * std::cos(phi));
-      q += wphi * (0.5 * kPi - th_edge) * w[j] * (1 - std::exp(-kappa * s2)) * std::cos(t2) * std::sin(t2);
-    }
-  }
-  return 8 * q / kPi;
-}
-
 // The black cube of edge L (the enclosure) with a cold black wall and an isothermal grey
 // non-scattering gas; the small [[surface]] "centre" at a wall centre samples the flux.
 Evaluation zone_black_cube_centre_flux(const Case& c) {
@@ -306,6 +260,5 @@ Evaluation zone_coaxial_disks_eval(const Case& c) { return zone_coaxial_disks(c)
 Evaluation zone_fds_radiation_box_eval(const Case& c) { return zone_fds_radiation_box(c); }
 Evaluation zone_isothermal_enclosure_eval(const Case& c) { return zone_isothermal_enclosure(c); }
 Evaluation zone_black_cube_centre_flux_eval(const Case& c) { return zone_black_cube_centre_flux(c); }
-double zone_cube_centre_flux_reference(double kappa, double L) { return cube_centre_flux(kappa, L); }
 
 }  // namespace vst::validation

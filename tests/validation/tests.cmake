@@ -17,3 +17,5 @@ vst_test(validation_report_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/report_test.cp
 vst_test(validation_stiff_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/stiff_test.cpp LIBS vst_validation LABELS unit)
 # `vst compare` against FDS's radiation (validation/fds_compare*.h): mapping and exact equilibrium.
 vst_test(validation_fds_compare_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/fds_compare_test.cpp LIBS vst_validation LABELS unit)
+# The exact black-box fluxes the zone and DOM rows compare with (validation/black_box_flux.h).
+vst_test(validation_black_box_flux_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/black_box_flux_test.cpp LIBS vst_validation LABELS unit)
