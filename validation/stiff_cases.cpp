@@ -73,7 +73,11 @@ std::string markdown(const std::vector<StiffCase>& cases, const std::vector<Case
   std::ostringstream md;
   md << "# Stiff and extreme cases\n\n"
      << "Written by `vst validate --stiff` (validation/stiff.h), " << date << ", " << num("%.1f", total_seconds)
-     << " s: " << results.size() - failures << " of " << results.size() << " results pass.\n\n"
+     << " s: " << results.size() - failures << " of " << results.size() << " results pass"
+     << (cases.size() < matrix().size() ? " (only " + std::to_string(cases.size()) + " of the matrix's " +
+                                              std::to_string(matrix().size()) + " cases were run)"
+                                        : std::string())
+     << ".\n\n"
      << "Every case is solved by the zone method, discrete ordinates and (where a few thousand paths are "
      << "affordable) the Monte Carlo path tracer on the same frame problem. A result fails if a collided "
      << "output (patch E_c and L_c, tet G_c, the order-0 source coefficient) is not finite or negative, the "

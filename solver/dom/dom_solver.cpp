@@ -302,6 +302,7 @@ transport::TransportResult solve_dom(const transport::TransportProblem& p, const
   std::size_t updates = 0, sweeps = 0;
   bool any_scatter = false, any_reflect = false;
   double max_energy_err = 0, max_asym_err = 0, max_raw_asym = 0;
+  int tightenings = 0;  // most balance-driven tolerance tightenings of a band (step 3)
   for (int band = 0; band < nb; ++band) {
     BandSystem sys(c, band);
     any_scatter = any_scatter || sys.scatters();
@@ -319,94 +320,115 @@ transport::TransportResult solve_dom(const transport::TransportProblem& p, const
     int iterations = 0;
     double residual = 0;
     bool converged = true;
-    if (n > 0) {
-      sys.apply(x, true, bvec);  // b = F(0)
-      const double bn = norm(bvec);
-      if (s.acceleration == Acceleration::Gmres) {
-        LinearOperator A = [&](const std::vector<double>& in, std::vector<double>& out) {
-          sys.apply(in, false, out);
-          for (std::size_t i = 0; i < n; ++i) out[i] = in[i] - out[i];
-        };
-        const auto kr = gmres(A, bvec, x, s.krylov_restart, s.max_iterations, s.tolerance,
-                              [&](int a) { step.advance(sweeps + std::size_t(a)); });
-        iterations = kr.applications + 1;
-        residual = kr.residual;
-        converged = kr.converged;
-      } else {
-        x = bvec;
-        iterations = 1;
-        while (true) {
-          sys.apply(x, true, y);
-          ++iterations;
-          double d = 0;
-          for (std::size_t i = 0; i < n; ++i) d += (y[i] - x[i]) * (y[i] - x[i]);
-          residual = bn > 0 ? std::sqrt(d) / bn : 0.0;
-          x.swap(y);
-          step.advance(sweeps + std::size_t(iterations));
-          if (residual <= s.tolerance) break;
-          if (iterations >= s.max_iterations) {
-            converged = false;
-            break;
+    if (n > 0) sys.apply(x, true, bvec);  // b = F(0)
+    const double bn = norm(bvec);
+    // A small residual need not mean a small energy error: near-conservative scattering makes
+    // (I - K) ill-conditioned (the error is ~ residual / (1 - spectral radius)). So after each
+    // solve the band's collided balance is checked, and if it exceeds 10 x tolerance the
+    // iteration goes on from x with a tighter residual tolerance (at most kMaxTightenings).
+    constexpr int kMaxTightenings = 3;
+    const double balance_target = 10 * s.tolerance;
+    double tolerance = s.tolerance;
+    for (int attempt = 0;; ++attempt) {
+      // Step 1: solve (I - K) x = b, continuing from the x of an earlier attempt.
+      if (n > 0) {
+        if (s.acceleration == Acceleration::Gmres) {
+          LinearOperator A = [&](const std::vector<double>& in, std::vector<double>& out) {
+            sys.apply(in, false, out);
+            for (std::size_t i = 0; i < n; ++i) out[i] = in[i] - out[i];
+          };
+          const int done = iterations;
+          const auto kr = gmres(A, bvec, x, s.krylov_restart, std::max(1, s.max_iterations - done), tolerance,
+                                [&](int a) { step.advance(sweeps + std::size_t(done + a)); });
+          iterations += kr.applications + (attempt == 0 ? 1 : 0);
+          residual = kr.residual;
+          converged = kr.converged;
+        } else {
+          if (attempt == 0) {
+            x = bvec;
+            iterations = 1;
+          }
+          while (true) {
+            sys.apply(x, true, y);
+            ++iterations;
+            double d = 0;
+            for (std::size_t i = 0; i < n; ++i) d += (y[i] - x[i]) * (y[i] - x[i]);
+            residual = bn > 0 ? std::sqrt(d) / bn : 0.0;
+            x.swap(y);
+            step.advance(sweeps + std::size_t(iterations));
+            if (residual <= tolerance) break;
+            if (iterations >= s.max_iterations) {
+              converged = false;
+              break;
+            }
           }
         }
+        // A converged x is non-negative up to the tolerance; clamp so the output sweep is positive.
+        for (double& v : x) v = std::max(v, 0.0);
       }
-      // A converged x is non-negative up to the tolerance; clamp so the output sweep is positive.
-      for (double& v : x) v = std::max(v, 0.0);
+      // Step 2: the field of the solution, with the positivity check.
+      y.assign(n, 0.0);
+      sys.apply(x, true, y);
+      ++iterations;
+      const auto& psi = sys.psi();
+      for (std::size_t m = 0; m < M; ++m)
+        for (std::size_t t = 0; t < T; ++t) {
+          const double v = psi[m * T + t];
+          if (!std::isfinite(v) || v < 0) {
+            std::ostringstream os;
+            os << "DOM: radiance " << v << " in tet " << t << ", direction " << m << " (" << c.q.dir[m].x << ", "
+               << c.q.dir[m].y << ", " << c.q.dir[m].z << "), band " << band;
+            throw Error(ErrorCategory::Numerical, os.str());
+          }
+        }
+      const optics::PhaseFunction iso;
+      const auto& phase = p.medium->is_vacuum() ? iso : p.medium->phase(band);
+      std::vector<double> chi(std::size_t(r.sh_order) + 1);
+      for (int l = 0; l <= r.sh_order; ++l) chi[std::size_t(l)] = phase.legendre_moment(l);
+#pragma omp parallel for schedule(static)
+      for (std::size_t t = 0; t < T; ++t) {
+        double G = 0;
+        glm::dvec3 q(0);
+        std::vector<double> L(std::size_t(K), 0.0);
+        for (std::size_t m = 0; m < M; ++m) {
+          const double wl = c.q.w[m] * psi[m * T + t];
+          G += wl;
+          q += wl * c.q.dir[m];
+          for (int k = 0; k < K; ++k) L[std::size_t(k)] += wl * Y[m * std::size_t(K) + std::size_t(k)];
+        }
+        const std::size_t i = t * std::size_t(nb) + std::size_t(band);
+        f.tet_fluence[i] = G;
+        for (int a = 0; a < 3; ++a) f.tet_flux[i * 3 + std::size_t(a)] = q[a];
+        const double sig = p.medium->sigma_s(std::int32_t(t), band);
+        for (int l = 0, k = 0; l <= r.sh_order; ++l)
+          for (int mm = -l; mm <= l; ++mm, ++k)
+            f.tet_source[i * std::size_t(K) + std::size_t(k)] = sig * chi[std::size_t(l)] * L[std::size_t(k)];
+        f.tet_source[i * std::size_t(K)] += std::sqrt(kFourPi) * p.medium->emission(std::int32_t(t), band);
+      }
+      const auto& E = sys.irradiance();
+      for (std::size_t i = 0; i < np; ++i) f.patch_irradiance[i * std::size_t(nb) + std::size_t(band)] = 0;
+      for (std::size_t b = 0; b < nbf; ++b) {
+        const std::size_t patch = std::size_t(p.mesh->boundary_face_patch[b]);
+        f.patch_irradiance[patch * std::size_t(nb) + std::size_t(band)] += E[b] * c.geo.area_norm[b];
+      }
+      for (std::size_t i = 0; i < np; ++i) {
+        const std::size_t k = i * std::size_t(nb) + std::size_t(band);
+        f.patch_irradiance[k] /= std::max(p.mesh->patches[i].area, 1e-300);
+        f.patch_radiance[k] = p.reflectance[k] * f.patch_irradiance[k] / kPi;
+      }
+      // Step 3: the balance check (above).
+      const double balance = transport::band_balance_error(p, f, band);
+      if (n == 0 || !converged || balance <= balance_target || attempt == kMaxTightenings ||
+          iterations >= s.max_iterations)
+        break;
+      tolerance *= std::clamp(0.3 * balance_target / balance, 1e-3, 0.3);
+      tightenings = std::max(tightenings, attempt + 1);
     }
-    y.assign(n, 0.0);
-    sys.apply(x, true, y);  // the field of the solution
-    ++iterations;
     r.iterations = std::max(r.iterations, iterations);
     r.residual = std::max(r.residual, residual);
     r.converged = r.converged && converged;
     updates += sys.updates();
     sweeps += std::size_t(sys.sweeps());
-    // Outputs, with the positivity check.
-    const auto& psi = sys.psi();
-    for (std::size_t m = 0; m < M; ++m)
-      for (std::size_t t = 0; t < T; ++t) {
-        const double v = psi[m * T + t];
-        if (!std::isfinite(v) || v < 0) {
-          std::ostringstream os;
-          os << "DOM: radiance " << v << " in tet " << t << ", direction " << m << " (" << c.q.dir[m].x << ", "
-             << c.q.dir[m].y << ", " << c.q.dir[m].z << "), band " << band;
-          throw Error(ErrorCategory::Numerical, os.str());
-        }
-      }
-    const optics::PhaseFunction iso;
-    const auto& phase = p.medium->is_vacuum() ? iso : p.medium->phase(band);
-    std::vector<double> chi(std::size_t(r.sh_order) + 1);
-    for (int l = 0; l <= r.sh_order; ++l) chi[std::size_t(l)] = phase.legendre_moment(l);
-#pragma omp parallel for schedule(static)
-    for (std::size_t t = 0; t < T; ++t) {
-      double G = 0;
-      glm::dvec3 q(0);
-      std::vector<double> L(std::size_t(K), 0.0);
-      for (std::size_t m = 0; m < M; ++m) {
-        const double wl = c.q.w[m] * psi[m * T + t];
-        G += wl;
-        q += wl * c.q.dir[m];
-        for (int k = 0; k < K; ++k) L[std::size_t(k)] += wl * Y[m * std::size_t(K) + std::size_t(k)];
-      }
-      const std::size_t i = t * std::size_t(nb) + std::size_t(band);
-      f.tet_fluence[i] = G;
-      for (int a = 0; a < 3; ++a) f.tet_flux[i * 3 + std::size_t(a)] = q[a];
-      const double sig = p.medium->sigma_s(std::int32_t(t), band);
-      for (int l = 0, k = 0; l <= r.sh_order; ++l)
-        for (int mm = -l; mm <= l; ++mm, ++k)
-          f.tet_source[i * std::size_t(K) + std::size_t(k)] = sig * chi[std::size_t(l)] * L[std::size_t(k)];
-      f.tet_source[i * std::size_t(K)] += std::sqrt(kFourPi) * p.medium->emission(std::int32_t(t), band);
-    }
-    const auto& E = sys.irradiance();
-    for (std::size_t b = 0; b < nbf; ++b) {
-      const std::size_t patch = std::size_t(p.mesh->boundary_face_patch[b]);
-      f.patch_irradiance[patch * std::size_t(nb) + std::size_t(band)] += E[b] * c.geo.area_norm[b];
-    }
-    for (std::size_t i = 0; i < np; ++i) {
-      const std::size_t k = i * std::size_t(nb) + std::size_t(band);
-      f.patch_irradiance[k] /= std::max(p.mesh->patches[i].area, 1e-300);
-      f.patch_radiance[k] = p.reflectance[k] * f.patch_irradiance[k] / kPi;
-    }
   }
   transport::compute_energy_balance(p, r);
 
@@ -425,7 +447,8 @@ transport::TransportResult solve_dom(const transport::TransportProblem& p, const
                {"cell_direction_updates_per_s", seconds > 0 ? double(updates) / seconds : 0.0},
                {"phase_energy_error", max_energy_err},
                {"phase_asymmetry_error", max_asym_err},
-               {"phase_raw_asymmetry_error", max_raw_asym}};
+               {"phase_raw_asymmetry_error", max_raw_asym},
+               {"balance_tightenings", double(tightenings)}};
   return r;
 }
 

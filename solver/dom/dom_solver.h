@@ -14,7 +14,11 @@
 // |                |                 |      |               | phase function is anisotropic (0 if isotropic) |
 // | acceleration   | acceleration    | -    | Gmres         | Gmres (Krylov on the sweep) or None (source    |
 // |                |                 |      |               | iteration)                                     |
-// | tolerance      | tolerance       | -    | 1e-6          | relative residual of (I - K) x = b             |
+// | tolerance      | tolerance       | -    | 1e-6          | relative residual of (I - K) x = b; each band's |
+// |                |                 |      |               | collided energy balance must also be within    |
+// |                |                 |      |               | 10 x tolerance, else the solve goes on with a  |
+// |                |                 |      |               | tighter residual (at most 3 times; metric      |
+// |                |                 |      |               | balance_tightenings)                           |
 // | max_iterations | max_iterations  | -    | 500           | most sweeps (operator applications)            |
 // | krylov_restart | krylov_restart  | -    | 30            | GMRES restart length                           |
 // | first_collision_shape | -        | -    | true          | give the first-collision source its anisotropic |

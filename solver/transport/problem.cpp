@@ -39,50 +39,68 @@ void TransportProblem::validate() const {
   }
 }
 
-void compute_energy_balance(const TransportProblem& p, TransportResult& r) {
+namespace {
+
+struct BandSums {
+  double source = 0, absorbed_walls = 0, absorbed_gas = 0, escaped = 0;
+  double rel_error() const {
+    const double sinks = absorbed_walls + absorbed_gas + escaped;
+    return std::abs(source - sinks) / std::max({source, sinks, 1e-300});
+  }
+};
+
+// Sources from the problem, sinks from the collided field of band b (patch_irradiance and
+// tet_fluence of f; the other bands are not read).
+BandSums band_sums(const TransportProblem& p, const solver::FrameSolution& f, int b) {
   const int nb = p.num_bands;
   const std::size_t np = p.num_patches(), nt = p.num_tets();
-  EnergyBalance& e = r.balance;
-  e.source.assign(std::size_t(nb), 0.0);
-  e.absorbed_walls.assign(std::size_t(nb), 0.0);
-  e.absorbed_gas.assign(std::size_t(nb), 0.0);
-  e.escaped.assign(std::size_t(nb), 0.0);
-  require(r.frame.patch_irradiance.size() == np * std::size_t(nb) && r.frame.tet_fluence.size() == nt * std::size_t(nb),
+  require(f.patch_irradiance.size() == np * std::size_t(nb) && f.tet_fluence.size() == nt * std::size_t(nb),
           "compute_energy_balance: the result lacks patch_irradiance or tet_fluence");
+  BandSums e;
   const auto& patches = p.mesh->patches;
   for (std::size_t i = 0; i < np; ++i) {
     const double A = patches[i].area;
-    for (int b = 0; b < nb; ++b) {
-      const std::size_t k = i * std::size_t(nb) + std::size_t(b);
-      const double rho = p.reflectance[k];
-      double src = p.exitance[k] * A;
-      if (p.has_patch_direct()) src += rho * p.patch_direct.irradiance(i, b) * A;
-      e.source[std::size_t(b)] += src;
-      const double Ec = r.frame.patch_irradiance[k];
-      if (p.open[i])
-        e.escaped[std::size_t(b)] += Ec * A;
-      else
-        e.absorbed_walls[std::size_t(b)] += (1.0 - rho) * Ec * A;
-    }
+    const std::size_t k = i * std::size_t(nb) + std::size_t(b);
+    const double rho = p.reflectance[k];
+    double src = p.exitance[k] * A;
+    if (p.has_patch_direct()) src += rho * p.patch_direct.irradiance(i, b) * A;
+    e.source += src;
+    const double Ec = f.patch_irradiance[k];
+    if (p.open[i])
+      e.escaped += Ec * A;
+    else
+      e.absorbed_walls += (1.0 - rho) * Ec * A;
   }
   if (!p.medium->is_vacuum()) {
     for (std::size_t t = 0; t < nt; ++t) {
       const double V = p.mesh->tet_volume(t);
-      for (int b = 0; b < nb; ++b) {
-        double src = 4.0 * std::numbers::pi * p.medium->emission(std::int32_t(t), b) * V;
-        if (p.has_tet_direct()) src += p.tet_direct.source(t, b) * V;
-        e.source[std::size_t(b)] += src;
-        e.absorbed_gas[std::size_t(b)] += p.medium->kappa(std::int32_t(t), b) * r.frame.tet_fluence[t * std::size_t(nb) + std::size_t(b)] * V;
-      }
+      double src = 4.0 * std::numbers::pi * p.medium->emission(std::int32_t(t), b) * V;
+      if (p.has_tet_direct()) src += p.tet_direct.source(t, b) * V;
+      e.source += src;
+      e.absorbed_gas += p.medium->kappa(std::int32_t(t), b) * f.tet_fluence[t * std::size_t(nb) + std::size_t(b)] * V;
     }
   }
-  e.rel_error = 0;
+  return e;
+}
+
+}  // namespace
+
+void compute_energy_balance(const TransportProblem& p, TransportResult& r) {
+  const int nb = p.num_bands;
+  EnergyBalance& e = r.balance;
+  e = EnergyBalance{};
   for (int b = 0; b < nb; ++b) {
-    const std::size_t i = std::size_t(b);
-    const double sinks = e.absorbed_walls[i] + e.absorbed_gas[i] + e.escaped[i];
-    const double scale = std::max({e.source[i], sinks, 1e-300});
-    e.rel_error = std::max(e.rel_error, std::abs(e.source[i] - sinks) / scale);
+    const BandSums s = band_sums(p, r.frame, b);
+    e.source.push_back(s.source);
+    e.absorbed_walls.push_back(s.absorbed_walls);
+    e.absorbed_gas.push_back(s.absorbed_gas);
+    e.escaped.push_back(s.escaped);
+    e.rel_error = std::max(e.rel_error, s.rel_error());
   }
+}
+
+double band_balance_error(const TransportProblem& p, const solver::FrameSolution& f, int band) {
+  return band_sums(p, f, band).rel_error();
 }
 
 }  // namespace vst::transport

@@ -102,5 +102,8 @@ struct TransportResult {
 // Fills balance.source from the problem and absorbed/escaped from a collided field with the
 // result's patch_irradiance and tet_fluence set; computes rel_error.
 void compute_energy_balance(const TransportProblem& p, TransportResult& r);
+// The same relative error for one band from f's fields of that band alone (the other bands
+// may still be unset): the DOM's check after each band's solve.
+double band_balance_error(const TransportProblem& p, const solver::FrameSolution& f, int band);
 
 }  // namespace vst::transport

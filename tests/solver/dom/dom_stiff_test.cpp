@@ -89,5 +89,38 @@ TEST(DomStiff, KrylovAccelerationCutsSweepsAtHighAlbedo) {
     }
 }
 
+TEST(DomStiff, EnergyBalanceHoldsWhereTheResidualAloneWouldNot) {
+  // Near-conservative, optically thick scattering makes (I - K) ill-conditioned: a residual
+  // of 1e-3 leaves an energy error far above it. The solver checks each band's balance and
+  // tightens the residual until the balance is within 10 x tolerance.
+  int tightened = 0;
+  for (double beta : {60.0, 500.0})
+    for (double g : {0.0, 0.98}) {
+      testing::GreyBox box;
+      box.cells = {6, 6, 6};
+      box.kappa = beta * 1e-4;
+      box.sigma_s = beta * (1 - 1e-4);
+      box.g = g;
+      box.wall_exitance = 1.0;
+      box.rho = 0.5;
+      testing::Scene sc(box);
+      DomSettings s;
+      s.quadrature = "S4";
+      s.tolerance = 1e-3;
+      s.max_iterations = 20000;
+      const auto r = solve_dom(sc.problem, s);
+      double t = -1;
+      for (const auto& [name, value] : r.metrics)
+        if (name == "balance_tightenings") t = value;
+      ASSERT_GE(t, 0) << "no balance_tightenings metric";
+      std::printf("beta L %.0f g %.2f: %d sweeps, residual %.1e, balance %.1e, %g tightenings\n", beta, g,
+                  r.iterations, r.residual, r.balance.rel_error, t);
+      EXPECT_TRUE(r.converged);
+      EXPECT_LE(r.balance.rel_error, 10 * s.tolerance);
+      tightened += t > 0;
+    }
+  EXPECT_GT(tightened, 0) << "no case needed the balance check: the test no longer exercises it";
+}
+
 }  // namespace
 }  // namespace vst::dom
