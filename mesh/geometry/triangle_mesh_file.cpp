@@ -18,7 +18,12 @@
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
 
 #include <algorithm>
+#include <bit>
 #include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -60,6 +65,105 @@ struct Fail {
 // its reader spun for over 10 s, and counts larger than the file make it allocate or loop for
 // nothing. PLY and OFF headers are therefore checked here first: known keywords only, and
 // element counts no larger than the file could hold (every element takes at least one byte).
+struct PlyProperty {
+  bool list = false;
+  std::string count_type, type, name;  // count_type only for lists
+};
+struct PlyElement {
+  std::string name;
+  long count = 0;
+  std::vector<PlyProperty> properties;
+};
+
+bool is_integer_type(const std::string& t) { return t != "float" && t != "double" && t != "float32" && t != "float64"; }
+bool is_unsigned_type(const std::string& t) { return t[0] == 'u'; }
+
+std::size_t type_size(const std::string& t) {
+  if (t == "double" || t == "float64") return 8;
+  if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
+  if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
+  return 4;
+}
+
+// One binary PLY value of the given type and byte order, as a double.
+double binary_value(const unsigned char* b, const std::string& type, bool big_endian) {
+  const std::size_t n = type_size(type);
+  unsigned char le[8];
+  for (std::size_t k = 0; k < n; ++k) le[k] = big_endian ? b[n - 1 - k] : b[k];
+  std::uint64_t u = 0;
+  for (std::size_t k = n; k-- > 0;) u = (u << 8) | le[k];
+  if (!is_integer_type(type)) {
+    if (n == 8) return std::bit_cast<double>(u);
+    return double(std::bit_cast<float>(std::uint32_t(u)));
+  }
+  if (is_unsigned_type(type)) return double(u);
+  const std::uint64_t sign = std::uint64_t(1) << (8 * n - 1);
+  return double(std::int64_t(u ^ sign) - std::int64_t(sign));  // sign-extend
+}
+
+// The PLY body, as OpenMesh reads it (element by element; ASCII as a stream of tokens): every
+// value a finite number of its property's type, every list count one the rest of the file
+// could hold, vertex indices inside the vertex list. OpenMesh takes an ASCII list count of
+// "-3" as 4294967293 unsigned, and a binary count of 2e9 at its word, and loops reading a
+// failed stream for ever (fuzzing).
+void check_ply_body(std::istream& in, bool ascii, bool big_endian, double file_size,
+                    const std::vector<PlyElement>& elements, const Fail& fail) {
+  long vertices = -1;
+  for (const PlyElement& e : elements)
+    if (e.name == "vertex") vertices = e.count;
+  std::string t;     // the ASCII token last read
+  double last = 0;   // the value last read
+  auto shown = [&] {  // the value last read, as the message shows it
+    if (ascii) return t.substr(0, 40);
+    std::ostringstream os;
+    os << last;
+    return os.str();
+  };
+  auto value = [&](const std::string& type, const std::string& what) {
+    double v = 0;
+    bool ok = true;
+    if (ascii) {
+      if (!(in >> t)) fail("PLY file ends inside " + what);
+      char* end = nullptr;
+      errno = 0;
+      if (is_integer_type(type)) {
+        const long long i = std::strtoll(t.c_str(), &end, 10);
+        v = double(i);
+        ok = !(is_unsigned_type(type) && i < 0);
+      } else {
+        v = std::strtod(t.c_str(), &end);
+      }
+      ok = ok && end != t.c_str() && *end == '\0' && errno != ERANGE;
+    } else {
+      unsigned char b[8];
+      if (!in.read(reinterpret_cast<char*>(b), std::streamsize(type_size(type)))) fail("PLY file ends inside " + what);
+      v = binary_value(b, type, big_endian);
+    }
+    last = v;
+    if (!ok || !std::isfinite(v)) fail("PLY " + what + ": '" + shown() + "' is not a " + type + " value");
+    return v;
+  };
+  for (const PlyElement& e : elements)
+    for (long i = 0; i < e.count; ++i)
+      for (const PlyProperty& p : e.properties) {
+        const std::string what = e.name + " " + std::to_string(i) + " property " + p.name;
+        if (!p.list) {
+          value(p.type, what);
+          continue;
+        }
+        // Every list entry takes at least one byte (two in ASCII: a digit and a separator).
+        const double n = value(p.count_type, what + " (list count)");
+        if (n < 0 || n > file_size / (ascii ? 2.0 : double(type_size(p.type))))
+          fail("PLY " + what + ": list count " + shown() + " is not one the file could hold");
+        const bool indices = p.name == "vertex_indices" || p.name == "vertex_index";
+        for (long k = 0; k < long(n); ++k) {
+          const double v = value(p.type, what);
+          if (indices && vertices >= 0 && (v < 0 || v >= double(vertices)))
+            fail("PLY " + what + ": vertex index " + shown() + " outside 0.." + std::to_string(vertices - 1));
+        }
+      }
+}
+
 void check_header(const std::filesystem::path& file, const std::string& ext, const Fail& fail) {
   if (ext != ".ply" && ext != ".off") return;
   std::error_code ec;
@@ -115,6 +219,8 @@ void check_header(const std::filesystem::path& file, const std::string& ext, con
     return;
   }
   if (!std::getline(in, line) || line.rfind("ply", 0) != 0) fail("PLY file without the 'ply' magic line");
+  std::vector<PlyElement> elements;
+  bool ascii = false, big_endian = false;
   for (int n = 0; n < 10000 && std::getline(in, line); ++n) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
     std::istringstream words(line);
@@ -122,14 +228,20 @@ void check_header(const std::filesystem::path& file, const std::string& ext, con
     for (std::string t; words >> t;) w.push_back(t);
     const std::string key = w.empty() ? std::string() : w[0];
     const std::string where = "PLY header line " + std::to_string(n + 2);
-    if (key == "end_header" && w.size() == 1) return;
+    if (key == "end_header" && w.size() == 1) {
+      check_ply_body(in, ascii, big_endian, size, elements, fail);
+      return;
+    }
     if (key == "comment" || key == "obj_info") continue;
     if (key == "format") {
       if (w.size() != 3 || (w[1] != "ascii" && w[1] != "binary_little_endian" && w[1] != "binary_big_endian") ||
           w[2] != "1.0")
         fail(where + ": expected 'format ascii|binary_little_endian|binary_big_endian 1.0'");
+      ascii = w[1] == "ascii";
+      big_endian = w[1] == "binary_big_endian";
     } else if (key == "element") {
       if (w.size() != 3 || !count_ok(w[2])) fail(where + ": an element needs a name and a count the file could hold");
+      elements.push_back({w[1], std::stol(w[2]), {}});
     } else if (key == "property") {
       // The PLY scalar types only: OpenMesh spins and allocates gigabytes on a list whose type
       // is garbage (fuzzing: 'property list uchar i\xff..\x89nt vertex_indices').
@@ -140,6 +252,8 @@ void check_header(const std::filesystem::path& file, const std::string& ext, con
       const bool scalar = w.size() == 3 && is_type(w[1]);
       const bool list = w.size() == 5 && w[1] == "list" && is_type(w[2]) && is_type(w[3]);
       if (!scalar && !list) fail(where + ": malformed property (expected 'property TYPE NAME' or 'property list TYPE TYPE NAME')");
+      if (elements.empty()) fail(where + ": a property before any element");
+      elements.back().properties.push_back({list, list ? w[2] : std::string(), w[w.size() - 2], w.back()});
     } else {
       fail(where + " is not a PLY header keyword");
     }

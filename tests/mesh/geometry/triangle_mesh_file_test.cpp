@@ -233,6 +233,32 @@ TEST_F(TriangleMeshFile, BrokenFilesAreRejectedNamingTheFile) {
                                                       "property float z\nelement face 1\nproperty list uchar i\xff\x89nt vertex_indices\n"
                                                       "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")),
                   ErrorCategory::InputFile, "malformed property");
+  // ASCII PLY bodies: a list count of "-3" (OpenMesh read it as 4294967293 and looped for ever:
+  // fuzzing), an index outside the vertex list, a word for a number, a file cut short.
+  const std::string ply_head = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                               "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+                               "0 0 0\n1 0 0\n0 1 0\n";
+  expect_rejected(geometry(write("negative_count.ply", ply_head + "-3 0 1 2\n")), ErrorCategory::InputFile,
+                  "face 0 property vertex_indices (list count): '-3' is not a uchar value");
+  expect_rejected(geometry(write("index_outside.ply", ply_head + "3 0 1 3\n")), ErrorCategory::InputFile, "vertex index 3 outside 0..2");
+  expect_rejected(geometry(write("word.ply", ply_head + "3 0 one 2\n")), ErrorCategory::InputFile, "'one' is not a int value");
+  expect_rejected(geometry(write("cut.ply", ply_head + "3 0 1\n")), ErrorCategory::InputFile, "ends inside face 0");
+  expect_rejected(geometry(write("huge_count.ply", ply_head + "200 0 1 2\n")), ErrorCategory::InputFile, "is not one the file could hold");
+  // Binary bodies: a list count of -3 or 2e9 (OpenMesh looped on both), a cut file.
+  auto binary_ply = [](std::int32_t count, bool cut) {
+    std::string b = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                    "property float z\nelement face 1\nproperty list int int vertex_indices\nend_header\n";
+    const float xyz[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+    const std::int32_t face[4] = {count, 0, 1, 2};
+    b.append(reinterpret_cast<const char*>(xyz), sizeof xyz);  // the test machines are little-endian
+    b.append(reinterpret_cast<const char*>(face), cut ? sizeof face - 4 : sizeof face);
+    return b;
+  };
+  expect_rejected(geometry(write("binary_negative.ply", binary_ply(-3, false))), ErrorCategory::InputFile, "list count -3 is not one");
+  expect_rejected(geometry(write("binary_huge.ply", binary_ply(2000000000, false))), ErrorCategory::InputFile, "list count 2e+09 is not one");
+  expect_rejected(geometry(write("binary_cut.ply", binary_ply(3, true))), ErrorCategory::InputFile, "ends inside face 0");
+  // A well-formed binary body passes to the topology checks (one triangle is not closed).
+  expect_rejected(geometry(write("binary_open.ply", binary_ply(3, false))), ErrorCategory::InputFile, "closed");
   // A cube of quads.
   const std::string quads = "OFF\n8 6 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n0 0 1\n1 0 1\n0 1 1\n1 1 1\n"
                             "4 0 2 3 1\n4 4 5 7 6\n4 0 1 5 4\n4 2 6 7 3\n4 0 4 6 2\n4 1 3 7 5\n";
