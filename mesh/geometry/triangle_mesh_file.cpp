@@ -60,7 +60,7 @@ struct Fail {
   }
 };
 
-// --- Header checks before OpenMesh ---------------------------------------------------------
+// --- Checks before OpenMesh (PLY and OFF headers and bodies, OBJ faces) ---------------------
 // OpenMesh trusts headers: fuzzing found a PLY whose property line was binary garbage on which
 // its reader spun for over 10 s, and counts larger than the file make it allocate or loop for
 // nothing. PLY and OFF headers are therefore checked here first: known keywords only, and
@@ -164,7 +164,40 @@ void check_ply_body(std::istream& in, bool ascii, bool big_endian, double file_s
       }
 }
 
+// OBJ faces: OpenMesh 9 asserts (aborts the process) on a face whose corners hold no vertex
+// index ("f /8": fuzzing). Every corner must start with a non-zero integer index that names a
+// vertex read so far (negative: counted back from the last); text after '#' is a comment.
+void check_obj_faces(std::istream& in, const Fail& fail) {
+  long vertices = 0, line_number = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++line_number;
+    std::istringstream words(line.substr(0, line.find('#')));
+    std::string key;
+    if (!(words >> key)) continue;
+    if (key == "v") ++vertices;
+    if (key != "f") continue;
+    const std::string where = "OBJ line " + std::to_string(line_number);
+    int corners = 0;
+    for (std::string corner; words >> corner; ++corners) {
+      const std::string index = corner.substr(0, corner.find('/'));
+      char* end = nullptr;
+      errno = 0;
+      const long long i = std::strtoll(index.c_str(), &end, 10);
+      if (index.empty() || end == index.c_str() || *end != '\0' || errno == ERANGE)
+        fail(where + ": face corner '" + corner.substr(0, 40) + "' does not start with a vertex index");
+      if (i == 0 || i > vertices || -i > vertices)
+        fail(where + ": vertex index " + index + " names no vertex (" + std::to_string(vertices) + " read so far)");
+    }
+    if (corners < 3) fail(where + ": a face needs at least 3 corners");
+  }
+}
+
 void check_header(const std::filesystem::path& file, const std::string& ext, const Fail& fail) {
+  if (ext == ".obj") {
+    std::ifstream in(file, std::ios::binary);
+    check_obj_faces(in, fail);
+    return;
+  }
   if (ext != ".ply" && ext != ".off") return;
   std::error_code ec;
   const double size = double(std::filesystem::file_size(file, ec));

@@ -244,6 +244,15 @@ TEST_F(TriangleMeshFile, BrokenFilesAreRejectedNamingTheFile) {
   expect_rejected(geometry(write("word.ply", ply_head + "3 0 one 2\n")), ErrorCategory::InputFile, "'one' is not a int value");
   expect_rejected(geometry(write("cut.ply", ply_head + "3 0 1\n")), ErrorCategory::InputFile, "ends inside face 0");
   expect_rejected(geometry(write("huge_count.ply", ply_head + "200 0 1 2\n")), ErrorCategory::InputFile, "is not one the file could hold");
+  // OBJ faces: a corner without a vertex index made OpenMesh assert and abort (fuzzing).
+  const std::string obj_head = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+  expect_rejected(geometry(write("corner.obj", obj_head + "f /8 1 2\n")), ErrorCategory::InputFile,
+                  "OBJ line 4: face corner '/8' does not start with a vertex index");
+  expect_rejected(geometry(write("index.obj", obj_head + "f 1 2 4\n")), ErrorCategory::InputFile, "vertex index 4 names no vertex");
+  expect_rejected(geometry(write("zero.obj", obj_head + "f 0 1 2\n")), ErrorCategory::InputFile, "vertex index 0 names no vertex");
+  expect_rejected(geometry(write("two.obj", obj_head + "f 1 2 # a comment\n")), ErrorCategory::InputFile, "at least 3 corners");
+  // Relative indices and texture/normal references pass on to the topology checks.
+  expect_rejected(geometry(write("relative.obj", obj_head + "f -3/1/1 -2//2 -1\n")), ErrorCategory::InputFile, "closed");
   // Binary bodies: a list count of -3 or 2e9 (OpenMesh looped on both), a cut file.
   auto binary_ply = [](std::int32_t count, bool cut) {
     std::string b = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
