@@ -342,7 +342,8 @@ transport::TransportResult solve_dom(const transport::TransportProblem& p, const
                                 [&](int a) { step.advance(sweeps + std::size_t(done + a)); });
           iterations += kr.applications + (attempt == 0 ? 1 : 0);
           residual = kr.residual;
-          converged = kr.converged;
+          // A tightening that runs out of sweeps still meets the user's tolerance.
+          converged = kr.converged || (attempt > 0 && kr.residual <= s.tolerance);
         } else {
           if (attempt == 0) {
             x = bvec;
@@ -358,7 +359,7 @@ transport::TransportResult solve_dom(const transport::TransportProblem& p, const
             step.advance(sweeps + std::size_t(iterations));
             if (residual <= tolerance) break;
             if (iterations >= s.max_iterations) {
-              converged = false;
+              converged = attempt > 0 && residual <= s.tolerance;
               break;
             }
           }
