@@ -13,8 +13,6 @@
 namespace vst {
 namespace fs = std::filesystem;
 
-namespace {
-
 // A run killed mid-write (SIGKILL, power loss of the process) leaves its temporary behind; the
 // next write of the same output removes those of processes that no longer exist, so killed
 // runs do not pile up hidden files. A live process's temporary is never touched.
@@ -23,20 +21,16 @@ void remove_stale_temporaries(const fs::path& dir, const std::string& prefix) {
   for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
     const std::string name = it->path().filename().string();
     if (name.rfind(prefix, 0) != 0) continue;
-    const std::string rest = name.substr(prefix.size());  // "PID.N"
-    const std::size_t dot = rest.find('.');
-    if (dot == std::string::npos || dot == 0) continue;
+    const std::string rest = name.substr(prefix.size());  // "PID" or "PID.N"
     char* end_ptr = nullptr;
     const long pid = std::strtol(rest.c_str(), &end_ptr, 10);
-    if (end_ptr != rest.c_str() + dot || pid <= 0) continue;
+    if (end_ptr == rest.c_str() || (*end_ptr != '\0' && *end_ptr != '.') || pid <= 0) continue;
     if (::kill(pid_t(pid), 0) == -1 && errno == ESRCH) {
       std::error_code rm;
-      fs::remove(it->path(), rm);
+      fs::remove_all(it->path(), rm);
     }
   }
 }
-
-}  // namespace
 
 void create_folder(const fs::path& dir) {
   std::error_code ec;

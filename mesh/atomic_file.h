@@ -14,6 +14,11 @@ namespace vst {
 void write_atomically(const std::filesystem::path& path,
                       const std::function<void(const std::filesystem::path& tmp)>& write);
 
+// Removes the entries of `dir` named prefix + PID or prefix + PID + "." + anything (files, or
+// folders with their contents) whose process PID no longer exists: what runs killed mid-write
+// left behind. A live process's entries are never touched.
+void remove_stale_temporaries(const std::filesystem::path& dir, const std::string& prefix);
+
 // Creates `dir` and its parents; a failure is vst::Error(Io) naming the folder.
 void create_folder(const std::filesystem::path& dir);
 

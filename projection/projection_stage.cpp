@@ -38,7 +38,11 @@ double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 // Files go to a hidden staging folder first and move into place together (see the header).
 class Staging {
 public:
-  explicit Staging(fs::path out) : out_(std::move(out)), dir_(out_ / (".vst-projection." + std::to_string(::getpid()))) {}
+  // A run killed before its commit leaves its staging folder: the next run clears those of
+  // processes that no longer exist.
+  explicit Staging(fs::path out) : out_(std::move(out)), dir_(out_ / (".vst-projection." + std::to_string(::getpid()))) {
+    remove_stale_temporaries(out_, ".vst-projection.");
+  }
   Staging(const Staging&) = delete;
   Staging& operator=(const Staging&) = delete;
   ~Staging() {

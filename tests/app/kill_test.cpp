@@ -135,10 +135,11 @@ TEST(Kill, SigkillLeavesCompleteOutputsOrNone) {
   const pid_t last = spawn_vst(d / "case.toml");
   ASSERT_EQ(waitpid(last, &status, 0), last);
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
-  int temporaries = 0;
+  std::vector<std::string> temporaries;
   for (const auto& e : fs::recursive_directory_iterator(d / "out"))
-    temporaries += e.path().filename().string().find(".tmp.") != std::string::npos;
-  EXPECT_EQ(temporaries, 0);
+    if (const std::string n = e.path().filename().string(); n.find(".tmp.") != std::string::npos || n.rfind(".vst-", 0) == 0)
+      temporaries.push_back(e.path().string());  // an atomic write's temporary, or a stage's staging folder
+  EXPECT_TRUE(temporaries.empty()) << temporaries.size() << " left, e.g. " << (temporaries.empty() ? "" : temporaries[0]);
   std::printf("full run %.2f s, %d kills, every output complete or absent\n", full, killed);
   fs::remove_all(d);
 }

@@ -2,6 +2,8 @@
 #include "mesh/atomic_file.h"
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <fstream>
 #include <sstream>
@@ -61,4 +63,27 @@ TEST(AtomicFile, RefusesToOverwriteAnInput) {
   vst::write_text_atomically(d / "case.toml", "schema = 1");
   EXPECT_THROW(vst::refuse_overwrite_of_inputs(d / "case.toml", {d / "case.toml"}), vst::Error);
   EXPECT_NO_THROW(vst::refuse_overwrite_of_inputs(d / "mesh.h5", {d / "case.toml"}));
+}
+
+TEST(AtomicFile, StaleEntriesOfDeadProcessesAreRemoved) {
+  // A killed run leaves temporaries and staging folders named after its pid; the next run
+  // removes those whose process is gone and keeps a live process's.
+  const fs::path d = temp_dir("stale");
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  ASSERT_GT(child, 0);
+  ::waitpid(child, nullptr, 0);  // reaped: the pid names no process now
+  const std::string dead = std::to_string(child), live = std::to_string(::getpid());
+  fs::create_directories(d / (".vst-projection." + dead) / "images");
+  std::ofstream(d / (".vst-projection." + dead) / "images" / "view.exr") << "partial";
+  fs::create_directories(d / (".vst-projection." + live));
+  std::ofstream(d / (".out.csv.tmp." + dead + ".0")) << "partial";
+  std::ofstream(d / (".vst-projection." + dead + "x")) << "not a pid";  // not this pattern: kept
+  vst::remove_stale_temporaries(d, ".vst-projection.");
+  vst::remove_stale_temporaries(d, ".out.csv.tmp.");
+  EXPECT_FALSE(fs::exists(d / (".vst-projection." + dead)));
+  EXPECT_FALSE(fs::exists(d / (".out.csv.tmp." + dead + ".0")));
+  EXPECT_TRUE(fs::exists(d / (".vst-projection." + live)));
+  EXPECT_TRUE(fs::exists(d / (".vst-projection." + dead + "x")));
+  fs::remove_all(d);
 }
