@@ -63,8 +63,9 @@ struct Fail {
 // --- Checks before OpenMesh (PLY and OFF headers and bodies, OBJ faces) ---------------------
 // OpenMesh trusts headers: fuzzing found a PLY whose property line was binary garbage on which
 // its reader spun for over 10 s, and counts larger than the file make it allocate or loop for
-// nothing. PLY and OFF headers are therefore checked here first: known keywords only, and
-// element counts no larger than the file could hold (every element takes at least one byte).
+// nothing. PLY and OFF files are therefore checked here first: headers with known keywords
+// only and element counts no larger than the file could hold (every element takes at least
+// one byte), then their bodies; OBJ face lines likewise.
 struct PlyProperty {
   bool list = false;
   std::string count_type, type, name;  // count_type only for lists
@@ -77,6 +78,14 @@ struct PlyElement {
 
 bool is_integer_type(const std::string& t) { return t != "float" && t != "double" && t != "float32" && t != "float64"; }
 bool is_unsigned_type(const std::string& t) { return t[0] == 'u'; }
+
+// The whole of `text` as a base-10 integer in range of long long.
+bool whole_number(const std::string& text, long long& out) {
+  char* end = nullptr;
+  errno = 0;
+  out = std::strtoll(text.c_str(), &end, 10);
+  return !text.empty() && end != text.c_str() && *end == '\0' && errno != ERANGE;
+}
 
 std::size_t type_size(const std::string& t) {
   if (t == "double" || t == "float64") return 8;
@@ -119,47 +128,52 @@ void check_ply_body(std::istream& in, bool ascii, bool big_endian, double file_s
     os << last;
     return os.str();
   };
-  auto value = [&](const std::string& type, const std::string& what) {
+  // Where a value lies, for messages only (built on failure: this loop runs per value).
+  const PlyElement* e = nullptr;
+  const PlyProperty* p = nullptr;
+  long i = 0;
+  auto what = [&](const char* part = "") { return e->name + " " + std::to_string(i) + " property " + p->name + part; };
+  auto value = [&](const std::string& type, const char* part = "") {
     double v = 0;
     bool ok = true;
     if (ascii) {
-      if (!(in >> t)) fail("PLY file ends inside " + what);
-      char* end = nullptr;
-      errno = 0;
+      if (!(in >> t)) fail("PLY file ends inside " + what(part));
       if (is_integer_type(type)) {
-        const long long i = std::strtoll(t.c_str(), &end, 10);
-        v = double(i);
-        ok = !(is_unsigned_type(type) && i < 0);
+        long long whole = 0;
+        ok = whole_number(t, whole) && !(is_unsigned_type(type) && whole < 0);
+        v = double(whole);
       } else {
+        char* end = nullptr;
+        errno = 0;
         v = std::strtod(t.c_str(), &end);
+        ok = end != t.c_str() && *end == '\0' && errno != ERANGE;
       }
-      ok = ok && end != t.c_str() && *end == '\0' && errno != ERANGE;
     } else {
       unsigned char b[8];
-      if (!in.read(reinterpret_cast<char*>(b), std::streamsize(type_size(type)))) fail("PLY file ends inside " + what);
+      if (!in.read(reinterpret_cast<char*>(b), std::streamsize(type_size(type)))) fail("PLY file ends inside " + what(part));
       v = binary_value(b, type, big_endian);
     }
     last = v;
-    if (!ok || !std::isfinite(v)) fail("PLY " + what + ": '" + shown() + "' is not a " + type + " value");
+    if (!ok || !std::isfinite(v)) fail("PLY " + what(part) + ": '" + shown() + "' is not a " + type + " value");
     return v;
   };
-  for (const PlyElement& e : elements)
-    for (long i = 0; i < e.count; ++i)
-      for (const PlyProperty& p : e.properties) {
-        const std::string what = e.name + " " + std::to_string(i) + " property " + p.name;
-        if (!p.list) {
-          value(p.type, what);
+  for (const PlyElement& element : elements)
+    for (e = &element, i = 0; i < e->count; ++i)
+      for (const PlyProperty& property : e->properties) {
+        p = &property;
+        if (!p->list) {
+          value(p->type);
           continue;
         }
         // Every list entry takes at least one byte (two in ASCII: a digit and a separator).
-        const double n = value(p.count_type, what + " (list count)");
-        if (n < 0 || n > file_size / (ascii ? 2.0 : double(type_size(p.type))))
-          fail("PLY " + what + ": list count " + shown() + " is not one the file could hold");
-        const bool indices = p.name == "vertex_indices" || p.name == "vertex_index";
+        const double n = value(p->count_type, " (list count)");
+        if (n < 0 || n > file_size / (ascii ? 2.0 : double(type_size(p->type))))
+          fail("PLY " + what() + ": list count " + shown() + " is not one the file could hold");
+        const bool indices = p->name == "vertex_indices" || p->name == "vertex_index";
         for (long k = 0; k < long(n); ++k) {
-          const double v = value(p.type, what);
+          const double v = value(p->type);
           if (indices && vertices >= 0 && (v < 0 || v >= double(vertices)))
-            fail("PLY " + what + ": vertex index " + shown() + " outside 0.." + std::to_string(vertices - 1));
+            fail("PLY " + what() + ": vertex index " + shown() + " outside 0.." + std::to_string(vertices - 1));
         }
       }
 }
@@ -180,12 +194,10 @@ void check_obj_faces(std::istream& in, const Fail& fail) {
     int corners = 0;
     for (std::string corner; words >> corner; ++corners) {
       const std::string index = corner.substr(0, corner.find('/'));
-      char* end = nullptr;
-      errno = 0;
-      const long long i = std::strtoll(index.c_str(), &end, 10);
-      if (index.empty() || end == index.c_str() || *end != '\0' || errno == ERANGE)
+      long long i = 0;
+      if (!whole_number(index, i))
         fail(where + ": face corner '" + corner.substr(0, 40) + "' does not start with a vertex index");
-      if (i == 0 || i > vertices || -i > vertices)
+      if (i == 0 || i > vertices || i < -vertices)
         fail(where + ": vertex index " + index + " names no vertex (" + std::to_string(vertices) + " read so far)");
     }
     if (corners < 3) fail(where + ": a face needs at least 3 corners");

@@ -250,6 +250,8 @@ TEST_F(TriangleMeshFile, BrokenFilesAreRejectedNamingTheFile) {
                   "OBJ line 4: face corner '/8' does not start with a vertex index");
   expect_rejected(geometry(write("index.obj", obj_head + "f 1 2 4\n")), ErrorCategory::InputFile, "vertex index 4 names no vertex");
   expect_rejected(geometry(write("zero.obj", obj_head + "f 0 1 2\n")), ErrorCategory::InputFile, "vertex index 0 names no vertex");
+  expect_rejected(geometry(write("lowest.obj", obj_head + "f -9223372036854775808 1 2\n")), ErrorCategory::InputFile,
+                  "names no vertex");  // the lowest long long: no negation, no overflow
   expect_rejected(geometry(write("two.obj", obj_head + "f 1 2 # a comment\n")), ErrorCategory::InputFile, "at least 3 corners");
   // Relative indices and texture/normal references pass on to the topology checks.
   expect_rejected(geometry(write("relative.obj", obj_head + "f -3/1/1 -2//2 -1\n")), ErrorCategory::InputFile, "closed");
