@@ -44,6 +44,7 @@ endif()
 # Where tests find ../shared (real FDS output and assets), relative to the project root.
 set(VST_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH "Shared data folder")
 
+add_subdirectory(core)
 add_subdirectory(mesh)
 add_subdirectory(solver)
 add_subdirectory(projection)

@@ -7,9 +7,9 @@
 
 #include "app/progress_bar.h"
 #include "app/resource_check.h"
-#include "mesh/file_exists.h"
-#include "mesh/case.h"
-#include "mesh/error.h"
+#include "core/file_exists.h"
+#include "core/case.h"
+#include "core/error.h"
 #include "mesh/fds/fds_case.h"
 #include "mesh/geometry/boundary.h"
 #include "mesh/io/grid_file.h"

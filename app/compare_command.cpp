@@ -7,9 +7,9 @@
 #include <sstream>
 
 #include "app/commands.h"
-#include "mesh/file_exists.h"
-#include "mesh/atomic_file.h"
-#include "mesh/error.h"
+#include "core/file_exists.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
 #include "mesh/stage/mesh_stage.h"
 #include "validation/fds_compare.h"
 

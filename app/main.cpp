@@ -10,7 +10,7 @@
 #include <omp.h>
 
 #include "app/commands.h"
-#include "mesh/error.h"
+#include "core/error.h"
 
 int main(int argc, char** argv) {
   using namespace vst;

@@ -6,9 +6,9 @@
 
 #include "app/commands.h"
 #include "app/resource_check.h"
-#include "mesh/file_exists.h"
-#include "mesh/atomic_file.h"
-#include "mesh/error.h"
+#include "core/file_exists.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
 #include "mesh/stage/mesh_stage.h"
 #include "validation/openfoam_export.h"
 #include "validation/openfoam_import.h"

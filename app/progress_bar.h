@@ -4,7 +4,7 @@
 #include <chrono>
 #include <string>
 
-#include "mesh/progress.h"
+#include "core/progress.h"
 
 namespace vst::app {
 

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "mesh/error.h"
+#include "core/error.h"
 
 namespace vst::app {
 

@@ -13,7 +13,7 @@
 #include <cstdint>
 #include <string>
 
-#include "mesh/case.h"
+#include "core/case.h"
 
 namespace vst::app {
 

@@ -1,10 +1,11 @@
 # mesh/: where things are. The stage exports one target, vst::mesh. Internally its modules
 # are separate static libraries so that the CGAL-heavy translation units (geometry/) build
 # apart from the rest and tests link only what they exercise.
+# vst_mesh_core: the tetrahedral mesh type every mesh module shares (on top of vst_core).
 file(GLOB VST_MESH_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(vst_mesh_core STATIC ${VST_MESH_CORE_SOURCES})
 target_include_directories(vst_mesh_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(vst_mesh_core PUBLIC glm::glm PRIVATE vst_warnings tomlplusplus::tomlplusplus spdlog::spdlog fmt::fmt)
+target_link_libraries(vst_mesh_core PUBLIC vst_core glm::glm PRIVATE vst_warnings)
 
 file(GLOB VST_MESH_FIELD_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/field/*.cpp)
 add_library(vst_mesh_field STATIC ${VST_MESH_FIELD_SOURCES})

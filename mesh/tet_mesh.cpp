@@ -7,7 +7,7 @@
 #include <string>
 #include <unordered_map>
 
-#include "mesh/error.h"
+#include "core/error.h"
 
 namespace vst::mesh {
 

@@ -8,12 +8,17 @@ if(NOT TARGET vst_solver_montecarlo)
 endif()
 if(VST_PROJECTION_SOURCES)
   add_library(vst_projection STATIC ${VST_PROJECTION_SOURCES})
-  target_link_libraries(vst_projection PUBLIC vst_solver PRIVATE vst_warnings PkgConfig::OIIO OpenMP::OpenMP_CXX)
+  # Only what the projection may use (DESIGN.md, layout): the solver's optics, lights, direct
+  # light and Solution, the mesh's file and walker, core. No zone/, dom/ or solver stage; the
+  # path tracer only for the reference renderer. .ci/layering checks the includes too.
+  target_link_libraries(vst_projection PUBLIC vst_solver_direct vst_solver_optics vst_mesh_io vst_mesh_field vst_core
+                        PRIVATE vst_warnings PkgConfig::OIIO OpenMP::OpenMP_CXX)
   if(TARGET vst_solver_montecarlo)
+    target_link_libraries(vst_projection PRIVATE vst_solver_montecarlo)
     target_compile_definitions(vst_projection PRIVATE VST_HAVE_MONTECARLO=1)
   endif()
 else()
   add_library(vst_projection INTERFACE)
-  target_link_libraries(vst_projection INTERFACE vst_solver)
+  target_link_libraries(vst_projection INTERFACE vst_solver_direct vst_solver_optics vst_mesh_io vst_mesh_field vst_core)
 endif()
 add_library(vst::projection ALIAS vst_projection)

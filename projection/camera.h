@@ -25,7 +25,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
-#include "mesh/case.h"
+#include "core/case.h"
 
 namespace vst::projection {
 

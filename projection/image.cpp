@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "mesh/error.h"
+#include "core/error.h"
 
 namespace vst::projection {
 

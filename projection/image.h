@@ -1,6 +1,6 @@
 #pragma once
 // Images of the projection stage and the files they are written to. OpenImageIO stays in
-// image_io.cpp; every file goes through vst::write_atomically (mesh/atomic_file.h).
+// image_io.cpp; every file goes through vst::write_atomically (core/atomic_file.h).
 //
 // | file                | content                                           | unit / encoding           |
 // |---------------------|---------------------------------------------------|---------------------------|

@@ -1,8 +1,8 @@
 // The OpenImageIO adapter: EXR and PNG writers. OIIO types stay in this file.
 #include <OpenImageIO/imageio.h>
 
-#include "mesh/atomic_file.h"
-#include "mesh/error.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
 #include "projection/image.h"
 
 namespace vst::projection {

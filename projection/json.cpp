@@ -3,7 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "mesh/error.h"
+#include "core/error.h"
 
 namespace vst::projection {
 

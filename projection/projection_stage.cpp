@@ -9,8 +9,8 @@
 
 #include <omp.h>
 
-#include "mesh/atomic_file.h"
-#include "mesh/error.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
 #include "mesh/field/tet_walker.h"
 #include "projection/camera.h"
 #include "projection/gather.h"

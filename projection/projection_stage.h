@@ -27,9 +27,9 @@
 #include <string>
 #include <vector>
 
-#include "mesh/case.h"
+#include "core/case.h"
 #include "mesh/io/mesh_file.h"
-#include "mesh/progress.h"
+#include "core/progress.h"
 #include "projection/signs.h"
 #include "solver/direct/direct_light.h"
 #include "solver/solution.h"

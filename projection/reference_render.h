@@ -29,8 +29,8 @@
 #include <string>
 #include <vector>
 
-#include "mesh/case.h"
-#include "mesh/progress.h"
+#include "core/case.h"
+#include "core/progress.h"
 #include "projection/camera.h"
 #include "projection/image.h"
 #include "projection/sensors.h"

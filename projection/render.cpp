@@ -9,7 +9,7 @@
 
 #include <omp.h>
 
-#include "mesh/error.h"
+#include "core/error.h"
 #include "projection/sampling.h"
 
 namespace vst::projection {

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "mesh/progress.h"
+#include "core/progress.h"
 #include "projection/camera.h"
 #include "projection/gather.h"
 #include "projection/image.h"

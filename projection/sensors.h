@@ -25,7 +25,7 @@
 
 #include <glm/vec3.hpp>
 
-#include "mesh/case.h"
+#include "core/case.h"
 #include "mesh/field/tet_walker.h"
 #include "solver/direct/direct_light.h"
 #include "solver/optics/bands.h"

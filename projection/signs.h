@@ -36,7 +36,7 @@
 #include <string>
 #include <vector>
 
-#include "mesh/case.h"
+#include "core/case.h"
 #include "mesh/field/tet_walker.h"
 #include "projection/camera.h"
 #include "projection/render.h"

@@ -2,7 +2,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "mesh/error.h"
+#include "core/error.h"
 #include "solver/optics/thermal.h"
 
 namespace vst::projection {

@@ -20,7 +20,7 @@
 
 #include <glm/vec3.hpp>
 
-#include "mesh/case.h"
+#include "core/case.h"
 #include "mesh/io/mesh_file.h"
 #include "solver/lights/surface_emitter.h"
 #include "solver/optics/bands.h"

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "mesh/error.h"
+#include "core/error.h"
 #include "solver/optics/cie.h"
 
 namespace vst::projection {

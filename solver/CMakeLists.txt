@@ -3,7 +3,7 @@
 file(GLOB_RECURSE VST_OPTICS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/optics/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/lights/*.cpp)
 if(VST_OPTICS_SOURCES)
   add_library(vst_solver_optics STATIC ${VST_OPTICS_SOURCES})
-  target_link_libraries(vst_solver_optics PUBLIC vst_mesh_core PRIVATE vst_warnings PkgConfig::OIIO OpenMP::OpenMP_CXX)
+  target_link_libraries(vst_solver_optics PUBLIC vst_core PRIVATE vst_warnings PkgConfig::OIIO OpenMP::OpenMP_CXX)
   target_compile_definitions(vst_solver_optics PRIVATE VST_DATA_DIR="${PROJECT_SOURCE_DIR}/solver/optics/data")
 else()
   add_library(vst_solver_optics INTERFACE)

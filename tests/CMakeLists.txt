@@ -31,3 +31,7 @@ foreach(f ${VST_TEST_CMAKE_FILES})
     include(${f})
   endif()
 endforeach()
+
+# The include layering (DESIGN.md): core <- mesh <- solver <- projection <- app.
+add_test(NAME layering COMMAND bash ${PROJECT_SOURCE_DIR}/.ci/layering)
+set_tests_properties(layering PROPERTIES LABELS unit)

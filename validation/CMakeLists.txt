@@ -9,5 +9,5 @@ foreach(m ${VST_SKIP_METHODS})  # solver/CMakeLists.txt: methods left out of thi
 endforeach()
 add_library(vst_validation STATIC ${VST_VALIDATION_SOURCES})
 target_include_directories(vst_validation PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(vst_validation PUBLIC vst_projection PRIVATE vst_warnings tomlplusplus::tomlplusplus)
+target_link_libraries(vst_validation PUBLIC vst_projection vst_solver vst_mesh PRIVATE vst_warnings tomlplusplus::tomlplusplus)
 target_compile_definitions(vst_validation PUBLIC VST_VALIDATION_DIR="${CMAKE_CURRENT_SOURCE_DIR}" PRIVATE ${VST_VALIDATION_SKIPPED})

@@ -17,7 +17,7 @@
 
 #include <glm/vec3.hpp>
 
-#include "mesh/case.h"
+#include "core/case.h"
 
 namespace vst::validation {
 

@@ -12,7 +12,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "mesh/error.h"
+#include "core/error.h"
 #include "mesh/stage/mesh_stage.h"
 #include "solver/dom/angular_set.h"
 #include "solver/dom/dom_solver.h"

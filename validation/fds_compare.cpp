@@ -8,7 +8,7 @@
 #include <limits>
 #include <memory>
 
-#include "mesh/error.h"
+#include "core/error.h"
 #include "mesh/fds/smv.h"
 #include "mesh/field/tet_walker.h"
 #include "mesh/stage/mesh_stage.h"

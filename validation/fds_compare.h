@@ -23,7 +23,7 @@
 #include <string>
 #include <vector>
 
-#include "mesh/case.h"
+#include "core/case.h"
 #include "mesh/io/mesh_file.h"
 #include "validation/fds_compare_fields.h"
 #include "validation/fds_compare_solve.h"

@@ -8,7 +8,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "mesh/error.h"
+#include "core/error.h"
 #include "mesh/fds/slice_file.h"
 #include "mesh/fds/smoke3d_file.h"
 #include "solver/optics/thermal.h"

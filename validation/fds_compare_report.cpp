@@ -7,8 +7,8 @@
 #include <numbers>
 #include <sstream>
 
-#include "mesh/atomic_file.h"
-#include "mesh/error.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
 #include "mesh/field/tet_walker.h"
 #include "solver/optics/thermal.h"
 #include "validation/fds_compare.h"

@@ -6,7 +6,7 @@
 #include <limits>
 #include <numbers>
 
-#include "mesh/error.h"
+#include "core/error.h"
 #include "solver/dom/dom_solver.h"
 #include "solver/optics/thermal.h"
 #include "solver/zone/zone_solver.h"

@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-#include "mesh/case.h"
+#include "core/case.h"
 #include "mesh/field/tet_walker.h"
 #include "mesh/io/mesh_file.h"
 #include "solver/direct/medium_optics.h"

@@ -15,8 +15,8 @@
 #include <set>
 #include <string>
 
-#include "mesh/atomic_file.h"
-#include "mesh/error.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
 #include "solver/optics/thermal.h"
 #include "solver/stage/frame_problem.h"
 

@@ -34,7 +34,7 @@
 
 #include <glm/vec3.hpp>
 
-#include "mesh/case.h"
+#include "core/case.h"
 #include "mesh/io/mesh_file.h"
 #include "mesh/tet_mesh.h"
 

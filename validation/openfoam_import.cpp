@@ -10,7 +10,7 @@
 #include <regex>
 #include <sstream>
 
-#include "mesh/error.h"
+#include "core/error.h"
 #include "mesh/io/mesh_file.h"
 #include "solver/direct/medium_optics.h"
 #include "solver/dom/dom_solver.h"

@@ -9,7 +9,7 @@
 #include <cstdio>
 #include <limits>
 
-#include "mesh/error.h"
+#include "core/error.h"
 
 namespace vst::validation::plot {
 

@@ -34,7 +34,7 @@ struct Axes {
 
 // Renders the series on one set of axes (ticks with numeric labels, 1-2-5 or decade ticks on
 // log axes, axis labels, title, legend, a distinct colour + marker shape per series) into an
-// 8-bit RGB PNG of width x height pixels, written atomically (mesh/atomic_file.h). Text is drawn
+// 8-bit RGB PNG of width x height pixels, written atomically (core/atomic_file.h). Text is drawn
 // with a small built-in bitmap font (ASCII 32..126; no font library). vst::Error(Io,...)
 // naming the file on failure; vst::Error(Internal) for x/y length mismatch.
 void write_png(const std::filesystem::path& file, const Axes& axes, const std::vector<Series>& series,

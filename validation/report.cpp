@@ -14,8 +14,8 @@
 
 #include <omp.h>
 
-#include "mesh/atomic_file.h"
-#include "mesh/error.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
 #include "validation/plot.h"
 
 namespace vst::validation {

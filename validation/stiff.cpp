@@ -7,8 +7,8 @@
 #include <chrono>
 #include <cmath>
 
-#include "mesh/atomic_file.h"
-#include "mesh/error.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
 #include "mesh/stage/mesh_stage.h"
 #include "solver/stage/frame_problem.h"
 #include "solver/transport/problem.h"

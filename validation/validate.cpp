@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "mesh/case_reader.h"
+#include "core/case_reader.h"
 #include "mesh/stage/mesh_stage.h"
 
 namespace vst::validation {

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "mesh/case.h"
+#include "core/case.h"
 
 namespace vst::validation {
 

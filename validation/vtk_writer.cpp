@@ -4,8 +4,8 @@
 #include <cstdio>
 #include <fstream>
 
-#include "mesh/atomic_file.h"
-#include "mesh/error.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
 
 namespace vst::validation::vtk {
 

@@ -25,7 +25,7 @@ struct CellField {
 };
 
 // Tets as cells. vst::Error(Internal) when a field has the wrong size or a blank in its
-// name, Io when the file cannot be written (atomic write: mesh/atomic_file.h).
+// name, Io when the file cannot be written (atomic write: core/atomic_file.h).
 void write_tets(const std::filesystem::path& file, const mesh::TetMesh& m, const std::vector<CellField>& fields,
                 const std::string& title);
 // Boundary faces as triangles (fields one value per boundary face).

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "mesh/error.h"
+#include "core/error.h"
 #include "mesh/stage/mesh_stage.h"
 #include "solver/stage/frame_problem.h"
 #include "solver/zone/zone_solver.h"

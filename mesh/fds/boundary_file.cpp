@@ -2,7 +2,7 @@
 
 #include <cstdlib>
 
-#include "mesh/error.h"
+#include "core/error.h"
 #include "mesh/fds/fortran_file.h"
 
 namespace vst::mesh::fds {

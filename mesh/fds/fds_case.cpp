@@ -2,7 +2,7 @@
 
 #include <sstream>
 
-#include "mesh/error.h"
+#include "core/error.h"
 #include "mesh/fds/medium.h"
 #include "mesh/fds/smv.h"
 

@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "mesh/case.h"
+#include "core/case.h"
 #include "mesh/field/grid_field.h"
 
 namespace vst::mesh::fds {

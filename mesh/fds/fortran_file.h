@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "mesh/error.h"
+#include "core/error.h"
 
 namespace vst::mesh::fds {
 

@@ -19,7 +19,7 @@
 #include <optional>
 #include <string>
 
-#include "mesh/case.h"
+#include "core/case.h"
 
 namespace vst::mesh::fds {
 

@@ -5,7 +5,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "mesh/error.h"
+#include "core/error.h"
 #include "mesh/fds/fortran_file.h"
 
 namespace vst::mesh::fds {

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "mesh/error.h"
+#include "core/error.h"
 
 namespace vst::mesh::fds::detail {
 

@@ -3,7 +3,7 @@
 #include <filesystem>
 
 #include "mesh/fds/smv_sections.h"
-#include "mesh/file_exists.h"
+#include "core/file_exists.h"
 
 namespace vst::mesh::fds::detail {
 namespace {

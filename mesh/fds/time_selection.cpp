@@ -5,7 +5,7 @@
 #include <set>
 #include <sstream>
 
-#include "mesh/error.h"
+#include "core/error.h"
 
 namespace vst::mesh::fds {
 namespace {

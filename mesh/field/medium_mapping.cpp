@@ -23,7 +23,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "mesh/error.h"
+#include "core/error.h"
 
 namespace vst::mesh {
 namespace {

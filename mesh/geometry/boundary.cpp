@@ -24,7 +24,7 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
-#include "mesh/error.h"
+#include "core/error.h"
 #include "mesh/geometry/exact_boundary.h"
 
 namespace vst::mesh {

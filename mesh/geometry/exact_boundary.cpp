@@ -22,7 +22,7 @@
 #include <numeric>
 #include <string>
 
-#include "mesh/error.h"
+#include "core/error.h"
 #include "mesh/geometry/boundary.h"
 
 namespace vst::mesh {

@@ -10,7 +10,7 @@
 
 #include <glm/vec3.hpp>
 
-#include "mesh/case.h"
+#include "core/case.h"
 
 namespace vst::mesh {
 

@@ -18,7 +18,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "mesh/error.h"
+#include "core/error.h"
 #include "mesh/geometry/tetrahedralise.h"
 
 namespace vst::mesh {

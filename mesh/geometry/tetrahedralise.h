@@ -4,7 +4,7 @@
 
 #include <glm/vec3.hpp>
 
-#include "mesh/case.h"
+#include "core/case.h"
 #include "mesh/geometry/boundary.h"
 #include "mesh/tet_mesh.h"
 

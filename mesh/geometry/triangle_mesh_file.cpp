@@ -33,7 +33,7 @@
 #include <string>
 #include <unordered_map>
 
-#include "mesh/error.h"
+#include "core/error.h"
 #include "mesh/geometry/boundary.h"
 
 namespace vst::mesh {

@@ -9,7 +9,7 @@
 // files written by h5py with default settings read as they are.
 #include "mesh/io/grid_file.h"
 
-#include "mesh/atomic_file.h"
+#include "core/atomic_file.h"
 #include "mesh/io/hdf5_util.h"
 
 namespace vst::mesh {

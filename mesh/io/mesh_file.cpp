@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <optional>
 
-#include "mesh/atomic_file.h"
+#include "core/atomic_file.h"
 #include "mesh/io/hdf5_util.h"
 #include "mesh/io/mesh_file_layout.h"
 

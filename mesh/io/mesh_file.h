@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "mesh/tet_mesh.h"
-#include "mesh/case.h"
+#include "core/case.h"
 
 namespace vst::mesh {
 

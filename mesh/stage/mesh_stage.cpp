@@ -17,7 +17,7 @@
 #include "mesh/field/medium_mapping.h"
 #include "mesh/geometry/boundary.h"
 #include "mesh/geometry/tetrahedralise.h"
-#include "mesh/atomic_file.h"
+#include "core/atomic_file.h"
 #include "mesh/fds/fds_case.h"
 #include "mesh/io/grid_file.h"
 

@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "mesh/case.h"
+#include "core/case.h"
 #include "mesh/io/mesh_file.h"
-#include "mesh/progress.h"
+#include "core/progress.h"
 
 namespace vst::mesh {
 

@@ -8,7 +8,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "mesh/error.h"
+#include "core/error.h"
 #include "solver/direct/sampling.h"
 
 namespace vst::direct {

@@ -7,7 +7,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "mesh/error.h"
+#include "core/error.h"
 #include "solver/direct/direct_light.h"
 #include "solver/direct/sampling.h"
 

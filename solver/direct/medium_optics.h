@@ -24,7 +24,7 @@
 #include <span>
 #include <vector>
 
-#include "mesh/case.h"
+#include "core/case.h"
 #include "mesh/io/mesh_file.h"
 #include "solver/optics/bands.h"
 #include "solver/optics/phase.h"

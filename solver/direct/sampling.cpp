@@ -6,7 +6,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "mesh/error.h"
+#include "core/error.h"
 
 namespace vst::direct {
 namespace {

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "mesh/error.h"
+#include "core/error.h"
 #include "solver/lights/make_light.h"
 #include "solver/lights/spot_light.h"
 

@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "mesh/case.h"
+#include "core/case.h"
 #include "mesh/tet_mesh.h"
 #include "solver/lights/light.h"
 #include "solver/lights/surface_emitter.h"

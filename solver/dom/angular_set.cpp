@@ -10,7 +10,7 @@
 #include <Eigen/Dense>
 #include <glm/geometric.hpp>
 
-#include "mesh/error.h"
+#include "core/error.h"
 
 namespace vst::dom {
 

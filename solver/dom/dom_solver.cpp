@@ -10,7 +10,7 @@
 #include <Eigen/Dense>
 #include <glm/geometric.hpp>
 
-#include "mesh/error.h"
+#include "core/error.h"
 #include "solver/dom/angular_set.h"
 #include "solver/dom/krylov.h"
 #include "solver/dom/phase_matrix.h"

@@ -36,8 +36,8 @@
 // moment, so the flux entering from each face is exactly J A whatever the angular set.
 #include <vector>
 
-#include "mesh/case.h"
-#include "mesh/progress.h"
+#include "core/case.h"
+#include "core/progress.h"
 #include "solver/dom/sweep.h"
 #include "solver/transport/problem.h"
 

@@ -7,7 +7,7 @@
 
 #include <OpenImageIO/imageio.h>
 
-#include "mesh/error.h"
+#include "core/error.h"
 #include "solver/optics/cie.h"
 
 namespace vst::lights {

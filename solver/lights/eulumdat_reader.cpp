@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "mesh/error.h"
+#include "core/error.h"
 #include "solver/lights/photometric_text.h"
 
 namespace vst::lights {

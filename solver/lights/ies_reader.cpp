@@ -4,7 +4,7 @@
 #include <cctype>
 #include <cmath>
 
-#include "mesh/error.h"
+#include "core/error.h"
 #include "solver/lights/photometric_text.h"
 
 namespace vst::lights {

@@ -15,7 +15,7 @@
 // vst::Error(CaseFile) at light.where with the offending key; unreadable files throw InputFile.
 #include <memory>
 
-#include "mesh/case.h"
+#include "core/case.h"
 #include "solver/lights/light.h"
 #include "solver/lights/surface_emitter.h"
 

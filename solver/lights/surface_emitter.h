@@ -15,7 +15,7 @@
 // Emission is Lambertian, one-sided, towards the normal edge_u × edge_v.
 #include <memory>
 
-#include "mesh/case.h"
+#include "core/case.h"
 #include "solver/lights/emission_texture.h"
 #include "solver/lights/light.h"
 

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "mesh/error.h"
+#include "core/error.h"
 
 namespace vst::montecarlo {
 

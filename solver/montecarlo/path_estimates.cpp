@@ -7,7 +7,7 @@
 
 #include <omp.h>
 
-#include "mesh/error.h"
+#include "core/error.h"
 #include "solver/montecarlo/path_tracer.h"
 
 namespace vst::montecarlo {

@@ -17,7 +17,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "mesh/error.h"
+#include "core/error.h"
 #include "solver/montecarlo/free_flight.h"
 #include "solver/montecarlo/path_state.h"
 

@@ -25,7 +25,7 @@
 #include <string>
 #include <vector>
 
-#include "mesh/case.h"
+#include "core/case.h"
 
 namespace vst::optics {
 

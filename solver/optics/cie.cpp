@@ -9,7 +9,7 @@
 
 #include <glm/matrix.hpp>
 
-#include "mesh/error.h"
+#include "core/error.h"
 
 namespace vst::optics {
 namespace {

@@ -4,7 +4,7 @@
 #include <numbers>
 #include <vector>
 
-#include "mesh/error.h"
+#include "core/error.h"
 #include "solver/optics/polydisperse.h"
 #include "solver/optics/quadrature.h"
 

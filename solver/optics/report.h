@@ -9,7 +9,7 @@
 // (C = 8 light-emitting signs, 3 light-reflecting signs; Jin 1978).
 #include <string>
 
-#include "mesh/case.h"
+#include "core/case.h"
 
 namespace vst::optics {
 

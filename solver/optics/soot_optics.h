@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "mesh/case.h"
+#include "core/case.h"
 #include "solver/optics/bands.h"
 #include "solver/optics/phase.h"
 #include "solver/optics/rayleigh.h"

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <iterator>
 
-#include "mesh/error.h"
+#include "core/error.h"
 
 namespace vst::optics {
 

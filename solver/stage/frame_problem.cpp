@@ -3,7 +3,7 @@
 #include <chrono>
 #include <numbers>
 
-#include "mesh/error.h"
+#include "core/error.h"
 #include "solver/lights/surface_emitter.h"
 #include "solver/optics/thermal.h"
 

@@ -16,7 +16,7 @@
 #include <cstddef>
 #include <memory>
 
-#include "mesh/case.h"
+#include "core/case.h"
 #include "mesh/field/tet_walker.h"
 #include "mesh/io/mesh_file.h"
 #include "solver/direct/direct_light.h"

@@ -6,8 +6,8 @@
 #include <numbers>
 #include <sstream>
 
-#include "mesh/atomic_file.h"
-#include "mesh/error.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
 #include "mesh/io/hdf5_util.h"
 
 namespace vst::solver {

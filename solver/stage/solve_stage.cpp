@@ -6,7 +6,7 @@
 
 #include <spdlog/spdlog.h>
 
-#include "mesh/error.h"
+#include "core/error.h"
 #include "solver/stage/frame_problem.h"
 #if VST_HAVE_ZONE
 #include "solver/zone/zone_solver.h"

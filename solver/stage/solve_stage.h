@@ -17,9 +17,9 @@
 #include <string>
 #include <vector>
 
-#include "mesh/case.h"
+#include "core/case.h"
 #include "mesh/io/mesh_file.h"
-#include "mesh/progress.h"
+#include "core/progress.h"
 #include "solver/stage/solution_file.h"
 
 namespace vst::solver {

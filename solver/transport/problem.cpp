@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "mesh/error.h"
+#include "core/error.h"
 
 namespace vst::transport {
 

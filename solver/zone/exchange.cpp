@@ -12,7 +12,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "mesh/error.h"
+#include "core/error.h"
 #include "solver/direct/sampling.h"
 
 namespace vst::zone {

@@ -35,7 +35,7 @@
 
 #include <Eigen/Dense>
 
-#include "mesh/progress.h"
+#include "core/progress.h"
 #include "solver/transport/problem.h"
 #include "solver/zone/zones.h"
 

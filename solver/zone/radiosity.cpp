@@ -5,7 +5,7 @@
 
 #include <Eigen/IterativeLinearSolvers>
 
-#include "mesh/error.h"
+#include "core/error.h"
 
 namespace vst::zone {
 

@@ -7,7 +7,7 @@
 #include <numbers>
 #include <string>
 
-#include "mesh/error.h"
+#include "core/error.h"
 #include "solver/zone/exchange.h"
 #include "solver/zone/radiosity.h"
 #include "solver/zone/smoothing.h"

@@ -36,8 +36,8 @@
 // when the albedo is uniform inside each zone, as soot optics make it).
 // Metrics: zone counts, rays (total, lost), smoothing correction sizes (max and rms relative),
 // raw conservation/reciprocity errors, seconds per step.
-#include "mesh/case.h"
-#include "mesh/progress.h"
+#include "core/case.h"
+#include "core/progress.h"
 #include "solver/transport/problem.h"
 
 namespace vst::zone {

@@ -9,7 +9,7 @@
 
 #include <glm/common.hpp>
 
-#include "mesh/error.h"
+#include "core/error.h"
 
 namespace vst::zone {
 

@@ -15,7 +15,7 @@
 #include <fstream>
 #include <thread>
 
-#include "mesh/error.h"
+#include "core/error.h"
 #include "mesh/io/mesh_file.h"
 
 extern char** environ;

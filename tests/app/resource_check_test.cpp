@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "mesh/error.h"
+#include "core/error.h"
 
 namespace vst::app {
 namespace {

@@ -11,4 +11,4 @@ vst_test(determinism_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/determinism_test.cpp
          LIBS vst_solver_frame vst_mesh_io PkgConfig::OIIO LABELS regression)
 add_dependencies(determinism_test vst)
 vst_test(resource_check_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/resource_check_test.cpp
-         ${PROJECT_SOURCE_DIR}/app/resource_check.cpp LIBS vst_mesh_core LABELS unit)
+         ${PROJECT_SOURCE_DIR}/app/resource_check.cpp LIBS vst_core LABELS unit)

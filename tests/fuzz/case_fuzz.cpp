@@ -1,5 +1,5 @@
 // libFuzzer target: the case-file parser (TOML syntax, keys, types, ranges, -D overrides).
-#include "mesh/case.h"
+#include "core/case.h"
 #include "tests/fuzz/fuzz_input.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

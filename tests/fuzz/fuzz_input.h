@@ -14,7 +14,7 @@
 #include <string>
 #include <system_error>
 
-#include "mesh/error.h"
+#include "core/error.h"
 
 namespace vst::fuzz {
 

@@ -5,7 +5,7 @@
 #   seeds and every input that once broke a reader (tests/fuzz/regressions/<target>/) as a
 #   ctest, so the sanitizer build checks them too.
 set(VST_FUZZ_TARGETS
-  "case:vst_mesh_core"
+  "case:vst_core"
   "ies:vst_solver_optics"
   "eulumdat:vst_solver_optics"
   "triangle_mesh:vst_mesh_geometry"

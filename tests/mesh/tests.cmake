@@ -1,4 +1,1 @@
-vst_test(case_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/case_test.cpp LIBS vst_mesh_core)
 vst_test(tet_mesh_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/tet_mesh_test.cpp LIBS vst_mesh_core)
-vst_test(atomic_file_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/atomic_file_test.cpp LIBS vst_mesh_core)
-vst_test(file_exists_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/file_exists_test.cpp LIBS vst_mesh_core)

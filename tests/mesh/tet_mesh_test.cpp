@@ -5,7 +5,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "mesh/error.h"
+#include "core/error.h"
 
 using namespace vst::mesh;
 

@@ -7,7 +7,7 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
-#include "mesh/error.h"
+#include "core/error.h"
 #include "projection/camera.h"
 #include "projection/sampling.h"
 

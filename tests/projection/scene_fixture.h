@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "mesh/case.h"
+#include "core/case.h"
 #include "mesh/io/mesh_file.h"
 #include "tests/mesh/field/structured_mesh.h"
 

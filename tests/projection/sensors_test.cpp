@@ -5,7 +5,7 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
-#include "mesh/error.h"
+#include "core/error.h"
 #include "projection/sensors.h"
 #include "solver/direct/direct_light.h"
 #include "solver/lights/point_light.h"

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "mesh/error.h"
+#include "core/error.h"
 #include "projection/projection_stage.h"
 #include "projection/sensors.h"
 #include "tests/projection/scene_fixture.h"

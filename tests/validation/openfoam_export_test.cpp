@@ -4,7 +4,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "mesh/error.h"
+#include "core/error.h"
 #include "mesh/tet_mesh.h"
 #include "validation/openfoam_export.h"
 #include "validation/openfoam_import.h"

@@ -12,7 +12,7 @@
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
-#include "mesh/error.h"
+#include "core/error.h"
 #include "validation/plot.h"
 
 namespace vst::validation::plot {

@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include "mesh/error.h"
+#include "core/error.h"
 #include "validation/report.h"
 
 namespace vst::validation {

@@ -6,7 +6,7 @@
 
 #include <algorithm>
 
-#include "mesh/error.h"
+#include "core/error.h"
 #include "tests/mesh/fds/fds_test_util.h"
 
 namespace vst::mesh::fds {

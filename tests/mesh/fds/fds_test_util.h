@@ -9,7 +9,7 @@
 
 #include <gtest/gtest.h>
 
-#include "mesh/error.h"
+#include "core/error.h"
 
 namespace vst::mesh::fds::test {
 

@@ -9,7 +9,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "mesh/error.h"
+#include "core/error.h"
 #include "mesh/field/tet_walker.h"
 #include "tests/mesh/field/structured_mesh.h"
 #include "tests/mesh/field/walk_checks.h"

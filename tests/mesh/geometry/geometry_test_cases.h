@@ -12,7 +12,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "mesh/case.h"
+#include "core/case.h"
 #include "mesh/geometry/boundary.h"
 #include "mesh/tet_mesh.h"
 

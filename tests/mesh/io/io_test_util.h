@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "mesh/error.h"
+#include "core/error.h"
 
 namespace vst::mesh::testing {
 namespace fs = std::filesystem;

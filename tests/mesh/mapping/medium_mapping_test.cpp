@@ -14,7 +14,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "mesh/error.h"
+#include "core/error.h"
 #include "mesh/field/medium_mapping.h"
 
 using namespace vst::mesh;

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "mesh/error.h"
+#include "core/error.h"
 
 using namespace vst::solver;
 

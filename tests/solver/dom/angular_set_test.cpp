@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "mesh/error.h"
+#include "core/error.h"
 #include "solver/dom/angular_set.h"
 
 namespace vst::dom {

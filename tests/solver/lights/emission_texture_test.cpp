@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "mesh/error.h"
+#include "core/error.h"
 #include "solver/optics/cie.h"
 
 using namespace vst::lights;

@@ -9,7 +9,7 @@
 
 #include <gtest/gtest.h>
 
-#include "mesh/error.h"
+#include "core/error.h"
 #include "solver/lights/ies_reader.h"
 #include "solver/lights/photometric_text.h"
 

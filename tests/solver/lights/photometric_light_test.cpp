@@ -9,7 +9,7 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
-#include "mesh/error.h"
+#include "core/error.h"
 #include "solver/lights/ies_reader.h"
 
 using namespace vst::lights;

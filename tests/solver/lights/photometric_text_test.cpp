@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "mesh/error.h"
+#include "core/error.h"
 
 using namespace vst::lights;
 

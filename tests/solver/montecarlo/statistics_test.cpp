@@ -11,7 +11,7 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
-#include "mesh/error.h"
+#include "core/error.h"
 #include "mesh/field/tet_walker.h"
 #include "solver/direct/scene_lights.h"
 #include "solver/lights/point_light.h"

@@ -9,7 +9,7 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
-#include "mesh/error.h"
+#include "core/error.h"
 #include "solver/optics/mie.h"
 #include "solver/optics/quadrature.h"
 

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "mesh/case.h"
+#include "core/case.h"
 #include "solver/optics/thermal.h"
 #include "tests/solver/direct/scenes.h"
 

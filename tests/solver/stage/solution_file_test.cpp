@@ -9,7 +9,7 @@
 #include <fstream>
 #include <random>
 
-#include "mesh/error.h"
+#include "core/error.h"
 #include "tests/solver/direct/scenes.h"
 
 namespace vst::solver {

@@ -8,7 +8,7 @@
 
 #include <omp.h>
 
-#include "mesh/error.h"
+#include "core/error.h"
 #include "solver/zone/zone_solver.h"
 #include "tests/solver/zone/zone_scene.h"
 

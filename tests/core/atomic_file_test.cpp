@@ -1,5 +1,5 @@
 // Outputs appear whole or not at all; inputs are never overwritten.
-#include "mesh/atomic_file.h"
+#include "core/atomic_file.h"
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -8,7 +8,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "mesh/error.h"
+#include "core/error.h"
 
 namespace fs = std::filesystem;
 

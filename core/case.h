@@ -13,7 +13,7 @@
 
 #include <glm/vec3.hpp>
 
-#include "mesh/error.h"
+#include "core/error.h"
 
 namespace vst {
 

@@ -1,4 +1,4 @@
-#include "mesh/atomic_file.h"
+#include "core/atomic_file.h"
 
 #include <atomic>
 #include <cerrno>
@@ -8,7 +8,7 @@
 #include <fstream>
 #include <unistd.h>
 
-#include "mesh/error.h"
+#include "core/error.h"
 
 namespace vst {
 namespace fs = std::filesystem;

@@ -1,4 +1,4 @@
-#include "mesh/error.h"
+#include "core/error.h"
 
 #include <sstream>
 

@@ -1,5 +1,5 @@
 // The case file is strict: every mistake names file, line and key.
-#include "mesh/case.h"
+#include "core/case.h"
 
 #include <gtest/gtest.h>
 

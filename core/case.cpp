@@ -1,4 +1,4 @@
-#include "mesh/case.h"
+#include "core/case.h"
 
 #include <algorithm>
 #include <fstream>
@@ -6,8 +6,8 @@
 #include <set>
 #include <sstream>
 
-#include "mesh/case_reader.h"
-#include "mesh/file_exists.h"
+#include "core/case_reader.h"
+#include "core/file_exists.h"
 
 namespace vst {
 namespace fs = std::filesystem;

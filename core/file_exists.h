@@ -6,7 +6,7 @@
 // A name that simply is not there (ENOENT, or a file used as a directory: ENOTDIR) is false.
 #include <filesystem>
 
-#include "mesh/error.h"
+#include "core/error.h"
 
 namespace vst {
 

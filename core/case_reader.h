@@ -2,7 +2,7 @@
 // Strict reading of one TOML table of the case file: every key read is marked, wrong types,
 // non-finite numbers and out-of-range values are errors naming file, line and dotted key, and
 // finish() rejects any key that was not read (a typo never passes silently). Internal to
-// mesh/case*.cpp: toml++ types do not leave this header's users.
+// core/case*.cpp: toml++ types do not leave this header's users.
 #include <filesystem>
 #include <optional>
 #include <set>
@@ -11,7 +11,7 @@
 #include <glm/vec3.hpp>
 #include <toml++/toml.h>
 
-#include "mesh/error.h"
+#include "core/error.h"
 
 namespace vst::detail {
 

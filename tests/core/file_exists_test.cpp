@@ -1,6 +1,6 @@
 // file_exists: true / false for names the system can look up, vst::Error (never
 // std::filesystem_error) for names it cannot — the fuzzer's .smv naming a 300-character file.
-#include "mesh/file_exists.h"
+#include "core/file_exists.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

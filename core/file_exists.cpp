@@ -1,4 +1,4 @@
-#include "mesh/file_exists.h"
+#include "core/file_exists.h"
 
 #include <system_error>
 

@@ -1,4 +1,4 @@
-#include "mesh/case_reader.h"
+#include "core/case_reader.h"
 
 #include <cmath>
 #include <sstream>
