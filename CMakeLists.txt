@@ -10,12 +10,26 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(VST_BUILD_TESTS "Build the test suite" ON)
+# What a user needs to run a case is the `vst` target alone (README command 1); the test suite
+# and the validation library (vst validate / compare / openfoam) are built when asked for.
+option(VST_TESTS "Build the test suite (unit, regression, validation tests; implies VST_VALIDATION)" OFF)
+option(VST_VALIDATION "Build the validation library: vst validate, vst compare, vst openfoam" OFF)
+if(VST_TESTS)
+  set(VST_VALIDATION ON CACHE BOOL "Build the validation library: vst validate, vst compare, vst openfoam" FORCE)
+endif()
 option(VST_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(VST_WERROR "Treat warnings as errors" OFF)
 option(VST_FUZZ "Build the libFuzzer targets (clang; tests/fuzz, .ci/fuzz)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)
+# ccache, when present, unless the user chose a launcher (CI's clean clone gains nothing, a
+# developer's rebuild after a branch switch does).
+find_program(VST_CCACHE ccache)
+if(VST_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_C_COMPILER_LAUNCHER ${VST_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${VST_CCACHE})
+endif()
 include(VstDependencies)
 
 add_library(vst_warnings INTERFACE)
@@ -48,10 +62,17 @@ add_subdirectory(core)
 add_subdirectory(mesh)
 add_subdirectory(solver)
 add_subdirectory(projection)
-add_subdirectory(validation)
+if(VST_VALIDATION)
+  add_subdirectory(validation)
+endif()
 add_subdirectory(app)
 
-if(VST_BUILD_TESTS)
+if(VST_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# Installed layout: bin/vst, share/vst/ (shipped data, found by core/data_dir.h), share/doc/vst/.
+install(DIRECTORY solver/optics/data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/vst)
+install(FILES README.md docs/case-format.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+include(cmake/Packaging.cmake)

@@ -17,9 +17,6 @@
 #include "projection/projection_stage.h"
 #include "solver/stage/solve_stage.h"
 #include "solver/optics/report.h"
-#include "validation/report.h"
-#include "validation/stiff.h"
-#include "validation/validate.h"
 
 namespace vst::app {
 namespace fs = std::filesystem;
@@ -205,22 +202,6 @@ int cmd_optics(const Options& o) {
   const Case c = mesh::load_stage_case(o.case_file, o.overrides);
   std::fputs(optics::optics_report(c.medium, c.solver).c_str(), stdout);
   return 0;
-}
-
-int cmd_validate(const Options& o) {
-  const fs::path manifest = o.manifest.empty() ? fs::path(VST_VALIDATION_DIR) / "manifest.toml" : o.manifest;
-  if (o.stiff) {  // the stiff matrix's cases live beside the manifest (validation/cases/stiff_*)
-    if (o.report || o.slow) throw Error(ErrorCategory::Usage, "--stiff runs its own matrix: no --report or --slow with it");
-    return validation::stiff::run_matrix(manifest.parent_path(), o.names, stdout) == 0 ? 0 : 1;
-  }
-  std::vector<std::string> skipped;
-  const auto rows = o.report ? validation::run_report(manifest, o.names, o.slow)
-                             : validation::run_manifest(manifest, o.names, o.slow, &skipped);
-  std::size_t failed = 0;
-  for (const auto& r : rows) failed += !r.pass;
-  std::printf("%zu passed, %zu failed\n", rows.size() - failed, failed);
-  if (!skipped.empty()) std::printf("skipped %zu slow comparison(s) (run them with --slow)\n", skipped.size());
-  return failed == 0 ? 0 : 1;
 }
 
 }  // namespace vst::app

@@ -10,13 +10,14 @@
 #include <omp.h>
 
 #include "app/commands.h"
+#include "app/version.h"
 #include "core/error.h"
 
 int main(int argc, char** argv) {
   using namespace vst;
   CLI::App cli{"VST — Visibility Simulation Tool: light, luminance and visibility in smoke-filled buildings.\n"
                "Stages: mesh (case -> out/mesh.h5), solve (-> out/solution.h5), project (-> images, sensors)."};
-  cli.set_version_flag("--version", "vst 0.1.0");
+  cli.set_version_flag("--version", std::string("vst ") + app::version() + " (commit " + app::commit() + ")");
   cli.require_subcommand(1);
   app::Options opt;
   cli.add_option("-o,--output-dir", opt.output_dir, "Output folder (default: [output] dir of the case, i.e. CASE_DIR/out)");

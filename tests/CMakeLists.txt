@@ -4,6 +4,11 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# What the sanitizer tree builds (.ci/sanitize): the unit and regression test programs and the
+# vst binary they run, nothing only the validation or slow tests need.
+add_custom_target(vst_unit_regression_tests)
+add_dependencies(vst_unit_regression_tests vst)
+
 # vst_test(<name> SOURCES ... LIBS ... [LABELS ...])
 function(vst_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
@@ -16,6 +21,9 @@ function(vst_test name)
   target_compile_definitions(${name} PRIVATE
     VST_SHARED_DIR="${VST_SHARED_DIR}" VST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     VST_BINARY="$<TARGET_FILE:vst>")
+  if(T_LABELS MATCHES "unit|regression")
+    add_dependencies(vst_unit_regression_tests ${name})
+  endif()
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "${T_LABELS}"
                        DISCOVERY_TIMEOUT 60)
 endfunction()

@@ -9,6 +9,7 @@
 
 #include <glm/matrix.hpp>
 
+#include "core/data_dir.h"
 #include "core/error.h"
 
 namespace vst::optics {
@@ -24,12 +25,8 @@ constexpr double kNm = 1e-9;
 
 const CieObserver& CieObserver::cie1931() {
   // Immutable once built; C++ guarantees thread-safe initialisation of the static.
-  // The build's data folder, or $VST_DATA_DIR for an installed or relocated binary.
-  static const CieObserver table = [] {
-    const char* env = std::getenv("VST_DATA_DIR");
-    std::filesystem::path dir = env && *env ? std::filesystem::path(env) : std::filesystem::path(VST_DATA_DIR);
-    return from_file(dir / "cie1931_2deg_5nm.csv");
-  }();
+  // $VST_DATA_DIR, the installed share/vst, or the build's source data folder (core/data_dir.h).
+  static const CieObserver table = [] { return from_file(find_data_file("cie1931_2deg_5nm.csv", VST_DATA_DIR)); }();
   return table;
 }
 

@@ -27,8 +27,8 @@ inline constexpr double kLuminousEfficacy = 683.0;  // lm/W, K_m of photopic vis
 
 class CieObserver {
 public:
-  // The shipped CIE 1931 2° table, read once (thread-safe) from the environment's VST_DATA_DIR if
-  // set, else from the build's solver/optics/data.
+  // The shipped CIE 1931 2° table, read once (thread-safe) from $VST_DATA_DIR if set, else the
+  // installed share/vst, else the build's solver/optics/data (core/data_dir.h).
   static const CieObserver& cie1931();
   // Reads a "wavelength_nm,xbar,ybar,zbar" table ('#' comments). Throws vst::Error(InputFile)
   // naming file and line on malformed rows, unequal spacing or a too-short table.

@@ -43,5 +43,6 @@ foreach(entry ${VST_FUZZ_TARGETS})
     add_test(NAME fuzz_replay_${name}
              COMMAND fuzz_${name}_replay ${CMAKE_CURRENT_LIST_DIR}/regressions/${name} ${VST_FUZZ_SEEDS_${name}})
     set_tests_properties(fuzz_replay_${name} PROPERTIES LABELS regression TIMEOUT 300)
+    add_dependencies(vst_unit_regression_tests fuzz_${name}_replay)
   endif()
 endforeach()
