@@ -26,7 +26,7 @@ int cmd_validate(const Options& o) {
   std::size_t failed = 0;
   for (const auto& r : rows) failed += !r.pass;
   std::printf("%zu passed, %zu failed\n", rows.size() - failed, failed);
-  if (!skipped.empty()) std::printf("skipped %zu slow comparison(s) (run them with --slow)\n", skipped.size());
+  if (!skipped.empty()) std::printf("skipped %zu slow comparison(s) or setting(s) (run them with --slow)\n", skipped.size());
   return failed == 0 ? 0 : 1;
 }
 

@@ -69,17 +69,25 @@ std::vector<Row> run_manifest(const fs::path& manifest, const std::vector<std::s
     const std::string reference = t.required_string("reference");  // the exact or reference solution,
     const std::string source = t.required_string("source");        // and where it comes from
     const bool slow = t.boolean("slow", false), main_plot = t.boolean("main_plot", false);
-    std::vector<std::string> settings;
-    if (const toml::node* s = t.consume("settings")) {
-      const toml::array* a = s->as_array();
-      if (!a) t.fail("settings", "expected an array of strings");
-      for (const auto& e : *a) {
-        const auto v = e.value<std::string>();
-        if (!v) t.fail("settings", "expected an array of strings");
-        settings.push_back(*v);
+    auto read_settings = [&t](const char* key) {
+      std::vector<std::string> out;
+      if (const toml::node* s = t.consume(key)) {
+        const toml::array* a = s->as_array();
+        if (!a) t.fail(key, "expected an array of strings");
+        for (const auto& e : *a) {
+          const auto v = e.value<std::string>();
+          if (!v) t.fail(key, "expected an array of strings");
+          out.push_back(*v);
+        }
       }
-    }
-    if (settings.empty()) settings.push_back("");
+      return out;
+    };
+    std::vector<std::string> settings = read_settings("settings");
+    // The costly end of an error-against-time study (finest mesh, most rays): run with --slow
+    // (and by the report), so that the default run, CI's, keeps every comparison at the settings
+    // that check it and leaves the refinement study to the slow run.
+    const std::vector<std::string> slow_settings = read_settings("slow_settings");
+    if (settings.empty() && slow_settings.empty()) settings.push_back("");
     t.finish();
     const bool named = std::find(only.begin(), only.end(), name) != only.end();
     if (!only.empty() && !named) continue;
@@ -87,9 +95,16 @@ std::vector<Row> run_manifest(const fs::path& manifest, const std::vector<std::s
       if (skipped_slow) skipped_slow->push_back(name);
       continue;
     }
+    std::vector<std::pair<std::string, bool>> runs;  // setting, slow
+    for (const auto& st : settings) runs.emplace_back(st, slow);
+    for (const auto& st : slow_settings) {
+      if (include_slow || named) runs.emplace_back(st, true);
+      else if (skipped_slow) skipped_slow->push_back(name + " (" + st + ")");
+    }
+    if (runs.empty()) continue;
     const auto it = evaluators().find(evaluator);
     if (it == evaluators().end()) t.fail("evaluator", "no evaluator named '" + evaluator + "'");
-    for (const auto& setting : settings) {
+    for (const auto& [setting, run_slow] : runs) {
       std::vector<std::string> overrides;
       std::stringstream ss(setting);
       for (std::string o; std::getline(ss, o, ' ');)
@@ -107,7 +122,7 @@ std::vector<Row> run_manifest(const fs::path& manifest, const std::vector<std::s
       r.tolerance = tolerance;
       r.pass = r.error <= tolerance;
       r.quantity = quantity, r.reference = reference, r.source = source;
-      r.slow = slow, r.main_plot = main_plot;
+      r.slow = run_slow, r.main_plot = main_plot;
       std::printf("%-28s %-44s %9.2f %11.3e %10.1e  %s  %s\n", r.comparison.c_str(), r.setting.c_str(), r.seconds,
                   r.error, r.tolerance, r.pass ? "pass" : "FAIL", r.note.c_str());
       std::fflush(stdout);

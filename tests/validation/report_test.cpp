@@ -11,6 +11,7 @@
 
 #include "core/error.h"
 #include "validation/report.h"
+#include "validation/validate.h"
 
 namespace vst::validation {
 namespace {
@@ -77,6 +78,29 @@ TEST_F(Report, TablesPlotsAndTheSlowFlag) {
   const auto all = run_report(m, {}, true);
   EXPECT_EQ(all.size(), 4u);
   EXPECT_NE(read(dir / "report.md").find("## heavy"), std::string::npos);
+}
+
+// slow_settings: the costly end of a study runs only with --slow or when the comparison is named.
+TEST_F(Report, SlowSettingsRunOnlyWhenAskedFor) {
+  const fs::path m = manifest(comparison("vacuum", "[\"medium.value=0 mesh.max_tet_volume=0.5\"]",
+                                         "slow_settings = [\"medium.value=0 mesh.max_tet_volume=0.2\"]") +
+                              comparison("only_slow", "[]", "slow_settings = [\"medium.value=0\"]"));
+  std::vector<std::string> skipped;
+  const auto quick = run_manifest(m, {}, false, &skipped);
+  ASSERT_EQ(quick.size(), 1u);
+  EXPECT_EQ(quick[0].setting, "medium.value=0 mesh.max_tet_volume=0.5");
+  EXPECT_FALSE(quick[0].slow);
+  ASSERT_EQ(skipped.size(), 2u);
+  EXPECT_EQ(skipped[0], "vacuum (medium.value=0 mesh.max_tet_volume=0.2)");
+  EXPECT_EQ(skipped[1], "only_slow (medium.value=0)");
+
+  const auto all = run_manifest(m, {}, true, nullptr);
+  ASSERT_EQ(all.size(), 3u);
+  EXPECT_TRUE(all[1].slow) << "a slow setting's row is marked slow";
+  EXPECT_EQ(all[2].comparison, "only_slow");
+
+  const auto named = run_manifest(m, {"vacuum"}, false, nullptr);
+  EXPECT_EQ(named.size(), 2u) << "naming a comparison runs its slow settings too";
 }
 
 TEST_F(Report, AFailingRowLeavesThePreviousReport) {
