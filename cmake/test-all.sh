@@ -26,4 +26,5 @@ phase "configure (Release)" cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DVST
 phase "build (Release)" cmake --build build -j2
 phase "tests (Release, -LE slow)" ctest --test-dir build -LE slow --output-on-failure -j2
 phase "sanitizer build + tests" bash .ci/sanitize
+phase "package (.deb) check" bash .ci/package build
 phase "fuzz build + ci runs" bash .ci/fuzz ci
