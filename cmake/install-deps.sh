@@ -9,6 +9,7 @@ packages=(
   libcli11-dev libspdlog-dev libfmt-dev libeigen3-dev libhdf5-dev
   libgtest-dev libgmock-dev libbenchmark-dev libomp-dev
   clang-14 libclang-rt-14-dev
+  file dpkg-dev
 )
 missing=()
 for p in "${packages[@]}"; do
