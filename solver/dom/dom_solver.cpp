@@ -271,20 +271,22 @@ private:
   int sweeps_ = 0;
 };
 
-}  // namespace
+// ---- the driver's phases, in the order solve_dom runs them ---------------------------------
 
-transport::TransportResult solve_dom(const transport::TransportProblem& p, const DomSettings& s,
-                                     vst::ProgressSink* progress) {
-  const auto t0 = std::chrono::steady_clock::now();
-  p.validate();
-  require(s.sh_order >= 0 && s.sh_order <= 16, "solve_dom: sh_order outside 0..16");
-  Context c(p, s);
-  const std::size_t T = c.geo.num_tets(), M = c.q.size(), nbf = c.geo.num_boundary_faces(), np = p.num_patches();
+bool any_anisotropic(const transport::TransportProblem& p) {
+  bool any_aniso = false;
+  for (int b = 0; b < p.num_bands && !p.medium->is_vacuum(); ++b) any_aniso = any_aniso || !p.medium->phase(b).isotropic();
+  return any_aniso;
+}
+
+// Phase 1, set up: the stored SH order (anisotropic scattering in any band needs the
+// expansion, isotropic stores order 0) and zeroed collided fields of the frame.
+transport::TransportResult empty_result(const transport::TransportProblem& p, const DomSettings& s,
+                                        const Context& c) {
+  const std::size_t T = c.geo.num_tets(), np = p.num_patches();
   const int nb = p.num_bands;
   transport::TransportResult r;
-  bool any_aniso = false;
-  for (int b = 0; b < nb && !p.medium->is_vacuum(); ++b) any_aniso = any_aniso || !p.medium->phase(b).isotropic();
-  r.sh_order = any_aniso ? s.sh_order : 0;
+  r.sh_order = any_anisotropic(p) ? s.sh_order : 0;
   const int K = (r.sh_order + 1) * (r.sh_order + 1);
   auto& f = r.frame;
   f.time = p.time;
@@ -293,163 +295,235 @@ transport::TransportResult solve_dom(const transport::TransportProblem& p, const
   f.tet_source.assign(T * std::size_t(nb) * std::size_t(K), 0.0);
   f.tet_fluence.assign(T * std::size_t(nb), 0.0);
   f.tet_flux.assign(T * std::size_t(nb) * 3, 0.0);
-  // SH values of the ordinates for the stored source.
-  std::vector<double> Y(M * std::size_t(K));
-  for (std::size_t m = 0; m < M; ++m) solver::real_sh(r.sh_order, c.q.dir[m], Y.data() + m * std::size_t(K));
-
-  ProgressStep step(progress, "DOM sweeps (" + c.q.name + ", " + std::to_string(M) + " directions)", 0);
   r.converged = true;
-  std::size_t updates = 0, sweeps = 0;
-  bool any_scatter = false, any_reflect = false;
-  double max_energy_err = 0, max_asym_err = 0, max_raw_asym = 0;
-  int tightenings = 0;  // most balance-driven tolerance tightenings of a band (step 3)
-  for (int band = 0; band < nb; ++band) {
-    BandSystem sys(c, band);
-    any_scatter = any_scatter || sys.scatters();
-    any_reflect = any_reflect || sys.reflects();
-    if (sys.scatters() && !sys.isotropic()) {
-      max_energy_err = std::max(max_energy_err, sys.phase_matrix().energy_error);
-      max_asym_err = std::max(max_asym_err, sys.phase_matrix().asymmetry_error);
-      max_raw_asym = std::max(max_raw_asym, sys.phase_matrix().raw_asymmetry_error);
-      if (!sys.phase_matrix().asymmetry_conserved)
-        r.left_out.push_back("band " + std::to_string(band) +
-                             ": phase-matrix asymmetry renormalisation did not converge; energy-only normalisation used");
-    }
-    const std::size_t n = sys.size();
-    std::vector<double> x(n, 0.0), bvec(n, 0.0), y(n, 0.0);
-    int iterations = 0;
-    double residual = 0;
-    bool converged = true;
-    if (n > 0) sys.apply(x, true, bvec);  // b = F(0)
-    const double bn = norm(bvec);
-    // A small residual need not mean a small energy error: near-conservative scattering makes
-    // (I - K) ill-conditioned (the error is ~ residual / (1 - spectral radius)). So after each
-    // solve the band's collided balance is checked, and if it exceeds 10 x tolerance the
-    // iteration goes on from x with a tighter residual tolerance (at most kMaxTightenings).
-    constexpr int kMaxTightenings = 3;
-    const double balance_target = 10 * s.tolerance;
-    double tolerance = s.tolerance;
-    for (int attempt = 0;; ++attempt) {
-      // Step 1: solve (I - K) x = b, continuing from the x of an earlier attempt.
-      if (n > 0) {
-        if (s.acceleration == Acceleration::Gmres) {
-          LinearOperator A = [&](const std::vector<double>& in, std::vector<double>& out) {
-            sys.apply(in, false, out);
-            for (std::size_t i = 0; i < n; ++i) out[i] = in[i] - out[i];
-          };
-          const int done = iterations;
-          const auto kr = gmres(A, bvec, x, s.krylov_restart, std::max(1, s.max_iterations - done), tolerance,
-                                [&](int a) { step.advance(sweeps + std::size_t(done + a)); });
-          iterations += kr.applications + (attempt == 0 ? 1 : 0);
-          residual = kr.residual;
-          // A tightening that runs out of sweeps still meets the user's tolerance.
-          converged = kr.converged || (attempt > 0 && kr.residual <= s.tolerance);
-        } else {
-          if (attempt == 0) {
-            x = bvec;
-            iterations = 1;
-          }
-          while (true) {
-            sys.apply(x, true, y);
-            ++iterations;
-            double d = 0;
-            for (std::size_t i = 0; i < n; ++i) d += (y[i] - x[i]) * (y[i] - x[i]);
-            residual = bn > 0 ? std::sqrt(d) / bn : 0.0;
-            x.swap(y);
-            step.advance(sweeps + std::size_t(iterations));
-            if (residual <= tolerance) break;
-            if (iterations >= s.max_iterations) {
-              converged = attempt > 0 && residual <= s.tolerance;
-              break;
-            }
-          }
-        }
-        // A converged x is non-negative up to the tolerance; clamp so the output sweep is positive.
-        for (double& v : x) v = std::max(v, 0.0);
-      }
-      // Step 2: the field of the solution, with the positivity check.
-      y.assign(n, 0.0);
-      sys.apply(x, true, y);
-      ++iterations;
-      const auto& psi = sys.psi();
-      for (std::size_t m = 0; m < M; ++m)
-        for (std::size_t t = 0; t < T; ++t) {
-          const double v = psi[m * T + t];
-          if (!std::isfinite(v) || v < 0) {
-            std::ostringstream os;
-            os << "DOM: radiance " << v << " in tet " << t << ", direction " << m << " (" << c.q.dir[m].x << ", "
-               << c.q.dir[m].y << ", " << c.q.dir[m].z << "), band " << band;
-            throw Error(ErrorCategory::Numerical, os.str());
-          }
-        }
-      const optics::PhaseFunction iso;
-      const auto& phase = p.medium->is_vacuum() ? iso : p.medium->phase(band);
-      std::vector<double> chi(std::size_t(r.sh_order) + 1);
-      for (int l = 0; l <= r.sh_order; ++l) chi[std::size_t(l)] = phase.legendre_moment(l);
-#pragma omp parallel for schedule(static)
-      for (std::size_t t = 0; t < T; ++t) {
-        double G = 0;
-        glm::dvec3 q(0);
-        std::vector<double> L(std::size_t(K), 0.0);
-        for (std::size_t m = 0; m < M; ++m) {
-          const double wl = c.q.w[m] * psi[m * T + t];
-          G += wl;
-          q += wl * c.q.dir[m];
-          for (int k = 0; k < K; ++k) L[std::size_t(k)] += wl * Y[m * std::size_t(K) + std::size_t(k)];
-        }
-        const std::size_t i = t * std::size_t(nb) + std::size_t(band);
-        f.tet_fluence[i] = G;
-        for (int a = 0; a < 3; ++a) f.tet_flux[i * 3 + std::size_t(a)] = q[a];
-        const double sig = p.medium->sigma_s(std::int32_t(t), band);
-        for (int l = 0, k = 0; l <= r.sh_order; ++l)
-          for (int mm = -l; mm <= l; ++mm, ++k)
-            f.tet_source[i * std::size_t(K) + std::size_t(k)] = sig * chi[std::size_t(l)] * L[std::size_t(k)];
-        f.tet_source[i * std::size_t(K)] += std::sqrt(kFourPi) * p.medium->emission(std::int32_t(t), band);
-      }
-      const auto& E = sys.irradiance();
-      for (std::size_t i = 0; i < np; ++i) f.patch_irradiance[i * std::size_t(nb) + std::size_t(band)] = 0;
-      for (std::size_t b = 0; b < nbf; ++b) {
-        const std::size_t patch = std::size_t(p.mesh->boundary_face_patch[b]);
-        f.patch_irradiance[patch * std::size_t(nb) + std::size_t(band)] += E[b] * c.geo.area_norm[b];
-      }
-      for (std::size_t i = 0; i < np; ++i) {
-        const std::size_t k = i * std::size_t(nb) + std::size_t(band);
-        f.patch_irradiance[k] /= std::max(p.mesh->patches[i].area, 1e-300);
-        f.patch_radiance[k] = p.reflectance[k] * f.patch_irradiance[k] / kPi;
-      }
-      // Step 3: the balance check (above).
-      const double balance = transport::band_balance_error(p, f, band);
-      if (n == 0 || !converged || balance <= balance_target || attempt == kMaxTightenings ||
-          iterations >= s.max_iterations)
-        break;
-      tolerance *= std::clamp(0.3 * balance_target / balance, 1e-3, 0.3);
-      tightenings = std::max(tightenings, attempt + 1);
-    }
-    r.iterations = std::max(r.iterations, iterations);
-    r.residual = std::max(r.residual, residual);
-    r.converged = r.converged && converged;
-    updates += sys.updates();
-    sweeps += std::size_t(sys.sweeps());
-  }
-  transport::compute_energy_balance(p, r);
+  return r;
+}
 
-  if (!any_scatter) r.left_out.push_back("no scattering: no iteration on the gas source");
-  if (!any_reflect && c.mirror_face.empty()) r.left_out.push_back("black walls: no wall-radiosity unknowns (exitance enters as a fixed boundary value)");
-  if (!any_aniso) r.left_out.push_back("isotropic phase function: tet_source stored at SH order 0");
+// SH values of the ordinates, [m * K + k]: project the angular field onto the stored source.
+std::vector<double> sh_table(const Context& c, int sh_order) {
+  const std::size_t M = c.q.size(), K = std::size_t((sh_order + 1) * (sh_order + 1));
+  std::vector<double> Y(M * K);
+  for (std::size_t m = 0; m < M; ++m) solver::real_sh(sh_order, c.q.dir[m], Y.data() + m * K);
+  return Y;
+}
+
+// What every band reports and the driver sums up for the metrics and left-out notes.
+struct Totals {
+  std::size_t updates = 0, sweeps = 0;  // cell-direction updates and operator applications so far
+  bool any_scatter = false, any_reflect = false;
+  double max_energy_err = 0, max_asym_err = 0, max_raw_asym = 0;  // of the phase matrices
+  int tightenings = 0;  // most balance-driven tolerance tightenings of a band (phase 5)
+};
+
+// The phase matrix's normalisation errors go into the metrics; a failed asymmetry
+// renormalisation is said, since the band then keeps only energy.
+void note_phase_matrix(const BandSystem& sys, int band, Totals& tot, transport::TransportResult& r) {
+  tot.any_scatter = tot.any_scatter || sys.scatters();
+  tot.any_reflect = tot.any_reflect || sys.reflects();
+  if (!sys.scatters() || sys.isotropic()) return;
+  tot.max_energy_err = std::max(tot.max_energy_err, sys.phase_matrix().energy_error);
+  tot.max_asym_err = std::max(tot.max_asym_err, sys.phase_matrix().asymmetry_error);
+  tot.max_raw_asym = std::max(tot.max_raw_asym, sys.phase_matrix().raw_asymmetry_error);
+  if (!sys.phase_matrix().asymmetry_conserved)
+    r.left_out.push_back("band " + std::to_string(band) +
+                         ": phase-matrix asymmetry renormalisation did not converge; energy-only normalisation used");
+}
+
+// Where one band's iteration stands.
+struct BandIteration {
+  int iterations = 0;   // operator applications (sweeps) of this band
+  double residual = 0;  // relative residual of (I - K) x = b
+  bool converged = true;
+};
+
+// Phase 3, iterate: solves (I - K) x = b to `tolerance`, continuing from the x of an earlier
+// attempt, by GMRES on the sweep or by plain source iteration; stops at max_iterations. A
+// tightening (attempt > 0) that runs out of sweeps still meets the user's tolerance.
+void iterate(BandSystem& sys, const DomSettings& s, const std::vector<double>& bvec, double tolerance, int attempt,
+             std::size_t sweeps_before, ProgressStep& step, std::vector<double>& x, std::vector<double>& y,
+             BandIteration& it) {
+  const std::size_t n = sys.size();
+  if (s.acceleration == Acceleration::Gmres) {
+    LinearOperator A = [&](const std::vector<double>& in, std::vector<double>& out) {
+      sys.apply(in, false, out);
+      for (std::size_t i = 0; i < n; ++i) out[i] = in[i] - out[i];
+    };
+    const int done = it.iterations;
+    const auto kr = gmres(A, bvec, x, s.krylov_restart, std::max(1, s.max_iterations - done), tolerance,
+                          [&](int a) { step.advance(sweeps_before + std::size_t(done + a)); });
+    it.iterations += kr.applications + (attempt == 0 ? 1 : 0);
+    it.residual = kr.residual;
+    it.converged = kr.converged || (attempt > 0 && kr.residual <= s.tolerance);
+  } else {
+    const double bn = norm(bvec);
+    if (attempt == 0) {
+      x = bvec;
+      it.iterations = 1;
+    }
+    while (true) {
+      sys.apply(x, true, y);
+      ++it.iterations;
+      double d = 0;
+      for (std::size_t i = 0; i < n; ++i) d += (y[i] - x[i]) * (y[i] - x[i]);
+      it.residual = bn > 0 ? std::sqrt(d) / bn : 0.0;
+      x.swap(y);
+      step.advance(sweeps_before + std::size_t(it.iterations));
+      if (it.residual <= tolerance) break;
+      if (it.iterations >= s.max_iterations) {
+        it.converged = attempt > 0 && it.residual <= s.tolerance;
+        break;
+      }
+    }
+  }
+  // A converged x is non-negative up to the tolerance; clamp so the output sweep is positive.
+  for (double& v : x) v = std::max(v, 0.0);
+}
+
+// Every ordinate's radiance of the final sweep must be finite and non-negative: a failure
+// names tet, direction and band instead of reaching an image.
+void check_positive(const Context& c, const std::vector<double>& psi, int band) {
+  const std::size_t T = c.geo.num_tets(), M = c.q.size();
+  for (std::size_t m = 0; m < M; ++m)
+    for (std::size_t t = 0; t < T; ++t) {
+      const double v = psi[m * T + t];
+      if (!std::isfinite(v) || v < 0) {
+        std::ostringstream os;
+        os << "DOM: radiance " << v << " in tet " << t << ", direction " << m << " (" << c.q.dir[m].x << ", "
+           << c.q.dir[m].y << ", " << c.q.dir[m].z << "), band " << band;
+        throw Error(ErrorCategory::Numerical, os.str());
+      }
+    }
+}
+
+// Phase 4, store: one band's G, q and SH source per tet (c_k = sigma_s chi_l L_k, plus the
+// emission in c_0) and its wall irradiance and indirect radiance per patch, from the
+// angular field psi of the final sweep.
+void store_band(const transport::TransportProblem& p, const Context& c, const BandSystem& sys, int band,
+                int sh_order, const std::vector<double>& Y, solver::FrameSolution& f) {
+  const std::size_t T = c.geo.num_tets(), M = c.q.size(), nbf = c.geo.num_boundary_faces(), np = p.num_patches();
+  const int nb = p.num_bands;
+  const int K = (sh_order + 1) * (sh_order + 1);
+  const auto& psi = sys.psi();
+  const optics::PhaseFunction iso;
+  const auto& phase = p.medium->is_vacuum() ? iso : p.medium->phase(band);
+  std::vector<double> chi(std::size_t(sh_order) + 1);
+  for (int l = 0; l <= sh_order; ++l) chi[std::size_t(l)] = phase.legendre_moment(l);
+#pragma omp parallel for schedule(static)
+  for (std::size_t t = 0; t < T; ++t) {
+    double G = 0;
+    glm::dvec3 q(0);
+    std::vector<double> L(std::size_t(K), 0.0);
+    for (std::size_t m = 0; m < M; ++m) {
+      const double wl = c.q.w[m] * psi[m * T + t];
+      G += wl;
+      q += wl * c.q.dir[m];
+      for (int k = 0; k < K; ++k) L[std::size_t(k)] += wl * Y[m * std::size_t(K) + std::size_t(k)];
+    }
+    const std::size_t i = t * std::size_t(nb) + std::size_t(band);
+    f.tet_fluence[i] = G;
+    for (int a = 0; a < 3; ++a) f.tet_flux[i * 3 + std::size_t(a)] = q[a];
+    const double sig = p.medium->sigma_s(std::int32_t(t), band);
+    for (int l = 0, k = 0; l <= sh_order; ++l)
+      for (int mm = -l; mm <= l; ++mm, ++k)
+        f.tet_source[i * std::size_t(K) + std::size_t(k)] = sig * chi[std::size_t(l)] * L[std::size_t(k)];
+    f.tet_source[i * std::size_t(K)] += std::sqrt(kFourPi) * p.medium->emission(std::int32_t(t), band);
+  }
+  const auto& E = sys.irradiance();
+  for (std::size_t i = 0; i < np; ++i) f.patch_irradiance[i * std::size_t(nb) + std::size_t(band)] = 0;
+  for (std::size_t b = 0; b < nbf; ++b) {
+    const std::size_t patch = std::size_t(p.mesh->boundary_face_patch[b]);
+    f.patch_irradiance[patch * std::size_t(nb) + std::size_t(band)] += E[b] * c.geo.area_norm[b];
+  }
+  for (std::size_t i = 0; i < np; ++i) {
+    const std::size_t k = i * std::size_t(nb) + std::size_t(band);
+    f.patch_irradiance[k] /= std::max(p.mesh->patches[i].area, 1e-300);
+    f.patch_radiance[k] = p.reflectance[k] * f.patch_irradiance[k] / kPi;
+  }
+}
+
+// Phases 2 to 5 for one band: its system, iterate, store, and the balance check. A small
+// residual need not mean a small energy error: near-conservative scattering makes (I - K)
+// ill-conditioned (the error is ~ residual / (1 - spectral radius)). So after each solve the
+// band's collided balance is checked, and if it exceeds 10 x tolerance the iteration goes on
+// from x with a tighter residual tolerance (at most kMaxTightenings).
+BandIteration solve_band(const Context& c, int band, int sh_order, const std::vector<double>& Y, ProgressStep& step,
+                         Totals& tot, transport::TransportResult& r) {
+  const transport::TransportProblem& p = c.problem;
+  const DomSettings& s = c.settings;
+  BandSystem sys(c, band);
+  note_phase_matrix(sys, band, tot, r);
+  const std::size_t n = sys.size();
+  std::vector<double> x(n, 0.0), bvec(n, 0.0), y(n, 0.0);
+  BandIteration it;
+  if (n > 0) sys.apply(x, true, bvec);  // b = F(0)
+  constexpr int kMaxTightenings = 3;
+  const double balance_target = 10 * s.tolerance;
+  double tolerance = s.tolerance;
+  for (int attempt = 0;; ++attempt) {
+    if (n > 0) iterate(sys, s, bvec, tolerance, attempt, tot.sweeps, step, x, y, it);
+    // The field of the solution, with the positivity check.
+    y.assign(n, 0.0);
+    sys.apply(x, true, y);
+    ++it.iterations;
+    check_positive(c, sys.psi(), band);
+    store_band(p, c, sys, band, sh_order, Y, r.frame);
+    // Phase 5, balance check (above).
+    const double balance = transport::band_balance_error(p, r.frame, band);
+    if (n == 0 || !it.converged || balance <= balance_target || attempt == kMaxTightenings ||
+        it.iterations >= s.max_iterations)
+      break;
+    tolerance *= std::clamp(0.3 * balance_target / balance, 1e-3, 0.3);
+    tot.tightenings = std::max(tot.tightenings, attempt + 1);
+  }
+  tot.updates += sys.updates();
+  tot.sweeps += std::size_t(sys.sweeps());
+  return it;
+}
+
+// Phase 6, report: what the scene did not need and the solver's figures (docs/dom.md).
+void report(const transport::TransportProblem& p, const Context& c, const Totals& tot, double seconds,
+            transport::TransportResult& r) {
+  const std::size_t T = c.geo.num_tets(), M = c.q.size();
+  if (!tot.any_scatter) r.left_out.push_back("no scattering: no iteration on the gas source");
+  if (!tot.any_reflect && c.mirror_face.empty()) r.left_out.push_back("black walls: no wall-radiosity unknowns (exitance enters as a fixed boundary value)");
+  if (!any_anisotropic(p)) r.left_out.push_back("isotropic phase function: tet_source stored at SH order 0");
   if (!p.has_tet_direct()) r.left_out.push_back("no first-collision source (no light of the direct engine)");
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::size_t lagged = c.lag_offset.back();
   r.metrics = {{"angles", double(M)},
                {"cells", double(T)},
-               {"sweeps", double(sweeps)},
+               {"sweeps", double(tot.sweeps)},
                {"cycles_broken", double(lagged)},
                {"seconds", seconds},
-               {"cell_direction_updates", double(updates)},
-               {"cell_direction_updates_per_s", seconds > 0 ? double(updates) / seconds : 0.0},
-               {"phase_energy_error", max_energy_err},
-               {"phase_asymmetry_error", max_asym_err},
-               {"phase_raw_asymmetry_error", max_raw_asym},
-               {"balance_tightenings", double(tightenings)}};
+               {"cell_direction_updates", double(tot.updates)},
+               {"cell_direction_updates_per_s", seconds > 0 ? double(tot.updates) / seconds : 0.0},
+               {"phase_energy_error", tot.max_energy_err},
+               {"phase_asymmetry_error", tot.max_asym_err},
+               {"phase_raw_asymmetry_error", tot.max_raw_asym},
+               {"balance_tightenings", double(tot.tightenings)}};
+}
+
+}  // namespace
+
+transport::TransportResult solve_dom(const transport::TransportProblem& p, const DomSettings& s,
+                                     vst::ProgressSink* progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  p.validate();
+  require(s.sh_order >= 0 && s.sh_order <= 16, "solve_dom: sh_order outside 0..16");
+  // Phase 1, set up ordinates: the angular set, sweep orders, wall moments, mirror pairs.
+  Context c(p, s);
+  transport::TransportResult r = empty_result(p, s, c);
+  const std::vector<double> Y = sh_table(c, r.sh_order);
+
+  ProgressStep step(progress, "DOM sweeps (" + c.q.name + ", " + std::to_string(c.q.size()) + " directions)", 0);
+  Totals tot;
+  for (int band = 0; band < p.num_bands; ++band) {
+    const BandIteration it = solve_band(c, band, r.sh_order, Y, step, tot, r);
+    r.iterations = std::max(r.iterations, it.iterations);
+    r.residual = std::max(r.residual, it.residual);
+    r.converged = r.converged && it.converged;
+  }
+  transport::compute_energy_balance(p, r);
+  report(p, c, tot, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), r);
   return r;
 }
 
