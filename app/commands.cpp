@@ -75,7 +75,7 @@ int cmd_check(const Options& o) {
               : c.medium.type == MediumSettings::Type::Homogeneous ? "homogeneous"
               : c.medium.type == MediumSettings::Type::Grid        ? "grid"
                                                                    : "fds",
-              c.solver.method.c_str(), c.solver.bands.c_str());
+              to_string(c.solver.method), to_string(c.solver.bands));
   std::printf("  output folder: %s\n", output_dir(o, c).string().c_str());
   std::printf("case OK\n");
   return 0;
@@ -121,7 +121,7 @@ namespace {
 // when the case solves nothing.
 std::optional<solver::SolutionFile> load_solution(const Case& c, const mesh::MeshFile& m, const fs::path& out) {
   const fs::path path = out / "solution.h5";
-  if (c.solver.method == "none" || c.solver.method == "montecarlo") {
+  if (c.solver.method == SolverMethod::None || c.solver.method == SolverMethod::MonteCarlo) {
     if (file_exists(path, {path.string()}, ErrorCategory::Io)) spdlog::info("[solver] method = none: {} is not used", path.string());
     return std::nullopt;
   }
@@ -134,10 +134,10 @@ std::optional<solver::SolutionFile> load_solution(const Case& c, const mesh::Mes
   if (s.mesh_fingerprint != solver::mesh_fingerprint(m.mesh))
     throw Error(ErrorCategory::InputFile, "solution.h5 was solved on another mesh than mesh.h5: re-run 'vst solve'",
                 {path.string()});
-  if (s.solution.method() != c.solver.method)
+  if (s.solution.method() != to_string(c.solver.method))
     throw Error(ErrorCategory::InputFile,
                 "solution.h5 was made with method '" + s.solution.method() + "' but the case asks for '" +
-                    c.solver.method + "': re-run 'vst solve'",
+                    to_string(c.solver.method) + "': re-run 'vst solve'",
                 {path.string()});
   return s;
 }
@@ -175,7 +175,7 @@ int cmd_run(const Options& o) {
   // Refuse up front, before any stage runs, if a result would be replaced without --overwrite.
   check_overwrite(o, c, out / "mesh.h5");
   // The Monte Carlo reference has no object-space stage: `vst project` renders it.
-  const bool solve = c.solver.method != "none" && c.solver.method != "montecarlo" && o.until != "mesh";
+  const bool solve = c.solver.method != SolverMethod::None && c.solver.method != SolverMethod::MonteCarlo && o.until != "mesh";
   if (solve) check_overwrite(o, c, out / "solution.h5");
   if (o.until != "mesh" && o.until != "solve") check_overwrite(o, c, out / "metrics.json");
   ConsoleProgress progress(o.quiet);

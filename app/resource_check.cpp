@@ -13,20 +13,6 @@ namespace vst::app {
 
 namespace {
 
-// Angles of the DOM angular sets (their spelling is checked by the case reader): S_N has
-// N (N + 2) directions, T_N 8 N^2, FVM<a>x<b> a b, FDS<n> n.
-double dom_angles(const std::string& q) {
-  auto tail = [&](std::size_t from) { return std::atof(q.c_str() + from); };
-  if (q.rfind("FVM", 0) == 0) {
-    const auto x = q.find('x');
-    return x == std::string::npos ? 0 : tail(3) * std::atof(q.c_str() + x + 1);
-  }
-  if (q.rfind("FDS", 0) == 0) return tail(3);
-  if (q.rfind("S", 0) == 0) return tail(1) * (tail(1) + 2);
-  if (q.rfind("T", 0) == 0) return 8 * tail(1) * tail(1);
-  return 0;
-}
-
 std::string gib(double bytes) {
   char b[32];
   std::snprintf(b, sizeof b, "%.1f GiB", bytes / (1024.0 * 1024 * 1024));
@@ -43,17 +29,17 @@ ResourceEstimate estimate_resources(const Case& c) {
   volume = std::max(volume, 0.0);  // overlapping obstructions: the bound stays a lower one
   e.tets = volume / c.mesh.max_tet_volume;
   const double frames = std::max<double>(1, c.medium.frames.size());
-  const double bands = c.solver.bands == "rgb" ? 3 : c.solver.bands == "grey" ? 1 : c.solver.spectral_bands;
+  const double bands = c.solver.bands == BandMode::Rgb ? 3 : c.solver.bands == BandMode::Grey ? 1 : c.solver.spectral_bands;
   const double mesh_bytes = e.tets * (160 + 8 * frames);
   double best = mesh_bytes;
   e.largest = "the tet mesh (mesh.max_tet_volume)";
   double solution_bytes = 0;
-  if (c.solver.method != "none") {
-    const double K = c.solver.method == "dom" ? double((c.solver.sh_order + 1) * (c.solver.sh_order + 1)) : 1.0;
+  if (c.solver.method != SolverMethod::None) {
+    const double K = c.solver.method == SolverMethod::Dom ? double((c.solver.sh_order + 1) * (c.solver.sh_order + 1)) : 1.0;
     solution_bytes = e.tets * bands * K * 8 * frames;
     if (solution_bytes > best) best = solution_bytes, e.largest = "the stored solution (mesh.max_tet_volume, solver.sh_order)";
-    if (c.solver.method == "dom") {
-      const double dom = e.tets * dom_angles(c.solver.quadrature) * bands * 8;
+    if (c.solver.method == SolverMethod::Dom) {
+      const double dom = e.tets * c.solver.quadrature.nominal_directions() * bands * 8;
       solution_bytes += dom;
       if (dom > best) best = dom, e.largest = "the DOM angular field (solver.quadrature, mesh.max_tet_volume)";
     }

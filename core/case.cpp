@@ -300,45 +300,19 @@ FdsSettings read_fds(TableReader r, const fs::path& folder, const std::string& f
   return f;
 }
 
-// The DOM angular-set spellings (solver/dom/angular_set.h parses the same rule; the mesh
-// module cannot call the solver, so the case reader checks the spelling itself).
-bool valid_quadrature_spelling(const std::string& q) {
-  auto number = [&](std::size_t from, std::size_t to, int& v) {
-    if (from >= to || to - from > 6) return false;
-    v = 0;
-    for (std::size_t i = from; i < to; ++i) {
-      if (q[i] < '0' || q[i] > '9') return false;
-      v = v * 10 + (q[i] - '0');
-    }
-    return true;
-  };
-  int a = 0, b = 0;
-  if (q.rfind("FVM", 0) == 0) {
-    const auto x = q.find('x', 3);
-    return x != std::string::npos && number(3, x, a) && number(x + 1, q.size(), b) && a >= 2 && a <= 64 &&
-           a % 2 == 0 && b >= 4 && b <= 256 && b % 4 == 0;
-  }
-  if (q.rfind("FDS", 0) == 0) return number(3, q.size(), a) && a >= 8 && a <= 10000;
-  if (q.rfind("S", 0) == 0) return number(1, q.size(), a) && a >= 2 && a <= 16 && a % 2 == 0;
-  if (q.rfind("T", 0) == 0) return number(1, q.size(), a) && a >= 1 && a <= 20;
-  return false;
-}
-
 SolverSettings read_solver(TableReader r) {
   SolverSettings s;
   s.where = r.where();
-  s.method = r.choice("method", s.method, {"zone", "dom", "montecarlo", "none"});
-  s.bands = r.choice("bands", s.bands, {"rgb", "grey", "spectral"});
+  s.method = r.choice("method", s.method);
+  s.bands = r.choice("bands", s.bands);
   s.spectral_bands = int(r.integer("spectral_bands", s.spectral_bands, 1, 400));
   s.tolerance = r.in_range("tolerance", s.tolerance, 1e-14, 0.1);
   s.max_iterations = int(r.integer("max_iterations", s.max_iterations, 1, 1000000));
-  s.quadrature = r.string("quadrature", s.quadrature);
-  if (!valid_quadrature_spelling(s.quadrature))
-    r.fail("quadrature", "'" + s.quadrature + "': expected S2..S16 (even), T1..T20, FVM<a>x<b> (a even 2..64, b a "
-                         "multiple of 4 up to 256) or FDS<n> (n 8..10000)");
-  s.scheme = r.choice("scheme", s.scheme, {"step", "exponential"});
+  // The one quadrature-name rule (core/solver_settings.h); a bad name is refused at its line.
+  s.quadrature = parse_quadrature(r.string("quadrature", to_string(s.quadrature)), r.where("quadrature"));
+  s.scheme = r.choice("scheme", s.scheme);
   s.sh_order = int(r.integer("sh_order", s.sh_order, 0, 8));
-  s.acceleration = r.choice("acceleration", s.acceleration, {"gmres", "none"});
+  s.acceleration = r.choice("acceleration", s.acceleration);
   s.krylov_restart = int(r.integer("krylov_restart", s.krylov_restart, 1, 1000));
   s.zone_size = r.positive("zone_size", s.zone_size);
   s.rays_per_zone = int(r.integer("rays_per_zone", s.rays_per_zone, 1, 100000000));

@@ -14,6 +14,7 @@
 #include <glm/vec3.hpp>
 
 #include "core/error.h"
+#include "core/solver_settings.h"
 
 namespace vst {
 
@@ -142,17 +143,17 @@ struct MediumSettings {
   SourceLocation where;
 };
 
-// [solver]
+// [solver] (the choices are typed: core/solver_settings.h)
 struct SolverSettings {
-  std::string method = "zone";      // zone | dom | montecarlo | none
-  std::string bands = "rgb";        // rgb | grey | spectral
+  SolverMethod method = SolverMethod::Zone;  // zone | dom | montecarlo | none
+  BandMode bands = BandMode::Rgb;   // rgb | grey | spectral
   int spectral_bands = 16;          // number of bands over 380..780 nm in spectral mode
   double tolerance = 1e-6;          // -, relative residual of the transport solve
   int max_iterations = 500;
-  std::string quadrature = "S8";    // DOM angular set: S2..S16, T1..T20, FVM<a>x<b>, FDS<n>
-  std::string scheme = "exponential";  // DOM spatial scheme: step | exponential
+  QuadratureSpec quadrature;        // DOM angular set: S2..S16, T1..T20, FVM<a>x<b>, FDS<n>; default S8
+  DomScheme scheme = DomScheme::Exponential;  // DOM spatial scheme: step | exponential
   int sh_order = 3;                 // DOM: SH order of the stored collided source (0..8)
-  std::string acceleration = "gmres";  // DOM: gmres | none (plain source iteration)
+  DomAcceleration acceleration = DomAcceleration::Gmres;  // DOM: gmres | none (plain source iteration)
   int krylov_restart = 30;          // DOM: GMRES restart length
   double zone_size = 0.5;           // m, target size of a gas zone
   int rays_per_zone = 2000;

@@ -104,12 +104,16 @@ std::string TableReader::required_string(const std::string& key) {
 std::string TableReader::choice(const std::string& key, const std::string& def,
                                 std::initializer_list<const char*> allowed) {
   const std::string s = string(key, def);
-  std::string list;
-  for (const char* a : allowed) {
+  for (const char* a : allowed)
     if (s == a) return s;
-    list += (list.empty() ? "" : ", ") + std::string("\"") + a + "\"";
-  }
-  fail(key, "\"" + s + "\" is not one of " + list);
+  fail_not_one_of(key, s, std::vector<const char*>(allowed));
+}
+
+void TableReader::fail_not_one_of(const std::string& key, const std::string& value,
+                                  const std::vector<const char*>& allowed) const {
+  std::string list;
+  for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string("\"") + a + "\"";
+  fail(key, "\"" + value + "\" is not one of " + list);
 }
 
 glm::dvec3 TableReader::vec3(const std::string& key, glm::dvec3 def) {

@@ -7,11 +7,13 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <vector>
 
 #include <glm/vec3.hpp>
 #include <toml++/toml.h>
 
 #include "core/error.h"
+#include "core/solver_settings.h"
 
 namespace vst::detail {
 
@@ -34,6 +36,21 @@ public:
   std::string string(const std::string& key, const std::string& def);
   std::string required_string(const std::string& key);
   std::string choice(const std::string& key, const std::string& def, std::initializer_list<const char*> allowed);
+  // One of an enum's case-file spellings (core/solver_settings.h), as the enum value.
+  template <class E>
+  E choice(const std::string& key, E def) {
+    const auto table = spellings<E>();
+    std::string def_name;
+    for (const auto& s : table)
+      if (s.value == def) def_name = s.name;
+    const std::string v = string(key, def_name);
+    std::vector<const char*> allowed;
+    for (const auto& s : table) {
+      if (v == s.name) return s.value;
+      allowed.push_back(s.name);
+    }
+    fail_not_one_of(key, v, allowed);
+  }
   glm::dvec3 vec3(const std::string& key, glm::dvec3 def);
   glm::dvec3 required_vec3(const std::string& key);
   glm::dvec3 rgb01(const std::string& key, glm::dvec3 def);  // number or [r,g,b], each in 0..1
@@ -47,6 +64,8 @@ public:
   void finish() const;
 
   [[noreturn]] void fail(const std::string& key, const std::string& message) const;
+  [[noreturn]] void fail_not_one_of(const std::string& key, const std::string& value,
+                                    const std::vector<const char*>& allowed) const;
 
 private:
   const toml::node* get(const std::string& key);

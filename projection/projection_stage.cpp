@@ -184,7 +184,7 @@ ProjectionReport run_projection_stage(const Case& c, const mesh::MeshFile& file,
   }
   const std::vector<SignInfo> signs = photometric ? find_signs(c, surfaces, file.mesh) : std::vector<SignInfo>{};
   if (!photometric) report.notes.push_back("sign verdicts left out: grey (thermal) band set has no photometry");
-  const bool reference = c.solver.method == "montecarlo";
+  const bool reference = c.solver.method == SolverMethod::MonteCarlo;
 #if !VST_HAVE_MONTECARLO
   if (reference)
     throw Error(ErrorCategory::NotImplemented, "this VST build has no Monte Carlo path tracer", c.solver.where);

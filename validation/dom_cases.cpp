@@ -37,7 +37,7 @@ constexpr double kSigma = 5.670374419e-8;  // W m^-2 K^-4 (CODATA 2018)
 struct DomRun {
   explicit DomRun(const Case& c) : file(mesh::build_mesh(c)), fp(c, file, 0), result(run(c)) {}
   transport::TransportResult run(const Case& c) const {
-    if (c.solver.bands != "grey")
+    if (c.solver.bands != BandMode::Grey)
       throw Error(ErrorCategory::CaseFile, "DOM comparisons run in the grey thermal band set", {c.file.string()});
     dom::DomSettings s = dom::dom_settings(c.solver);
     for (std::size_t i = 0; i < file.material_names.size(); ++i)

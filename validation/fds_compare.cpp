@@ -134,7 +134,7 @@ CompareResult run_compare(const Case& c, const CompareOptions& o) {
   const auto t_start = std::chrono::steady_clock::now();
   if (c.fds.smv.empty())
     throw Error(ErrorCategory::CaseFile, "`vst compare` needs an FDS run: [fds] file = \"RUN.smv\"", {c.file.string()});
-  if (c.solver.bands != "grey")
+  if (c.solver.bands != BandMode::Grey)
     throw Error(ErrorCategory::CaseFile, "`vst compare` solves FDS's grey radiation problem: set [solver] bands = \"grey\"",
                 {c.file.string(), 0, 0, "solver.bands"});
   if (o.methods.empty()) throw Error(ErrorCategory::Usage, "no method given (--methods zone,dom,dom_fds)");

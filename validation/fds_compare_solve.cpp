@@ -156,11 +156,11 @@ MethodResult solve_method(const std::string& name, const Case& c, const transpor
   } else if (method == "dom" || method == "dom_fds") {
     dom::DomSettings s = dom::dom_settings(c.solver);
     if (method == "dom_fds") {
-      s.quadrature = "FDS104";
+      s.quadrature = parse_quadrature("FDS104");
       s.scheme = dom::Scheme::Step;
     }
-    std::snprintf(buf, sizeof buf, "%s, %s scheme, tolerance %.0e", s.quadrature.c_str(),
-                  s.scheme == dom::Scheme::Step ? "step" : "exponential", s.tolerance);
+    std::snprintf(buf, sizeof buf, "%s, %s scheme, tolerance %.0e", to_string(s.quadrature).c_str(),
+                  to_string(s.scheme), s.tolerance);
     tr = dom::solve_dom(p, s);
   } else {
     throw Error(ErrorCategory::Usage,

@@ -211,9 +211,9 @@ PatchGroups patch_groups(const Case& c, const mesh::MeshFile& file) {
 }
 
 ExportSummary export_case(const Case& c, const mesh::MeshFile& file, const fs::path& dir, const ExportSettings& s) {
-  if (c.solver.bands != "grey")
+  if (c.solver.bands != BandMode::Grey)
     throw Error(ErrorCategory::CaseFile, "OpenFOAM export needs the grey thermal band set ([solver] bands = \"grey\"), not " +
-                                             c.solver.bands, {c.file.string()});
+                                             std::string(to_string(c.solver.bands)), {c.file.string()});
   if (s.model != "fvDOM" && s.model != "P1")
     throw Error(ErrorCategory::CaseFile, "OpenFOAM export: model '" + s.model + "': expected fvDOM or P1", {c.file.string()});
   if (s.n_phi < 1 || s.n_theta < 1)

@@ -309,14 +309,14 @@ Comparison compare(const Case& c, const fs::path& dir, const CompareSettings& s)
     // fvDOM's rays are FVM<nTheta>x<4 nPhi> exactly: nTheta polar bands over 0..pi times 4 nPhi
     // azimuths, each ray its cell's solid angle (OpenFOAM fvDOM.C); FVM needs an even band count.
     const int a = n_theta % 2 == 0 ? n_theta : n_theta + 1;
-    ds.quadrature = "FVM" + std::to_string(a) + "x" + std::to_string(4 * n_phi);
-    if (a != n_theta) cmp.notes.push_back("nTheta odd: VST uses the nearest even polar count, " + ds.quadrature);
+    ds.quadrature = QuadratureSpec{QuadratureSpec::Family::PolarAzimuthal, 0, a, 4 * n_phi};
+    if (a != n_theta) cmp.notes.push_back("nTheta odd: VST uses the nearest even polar count, " + to_string(ds.quadrature));
   }
   for (auto scheme : {dom::Scheme::Step, dom::Scheme::Exponential}) {
     ds.scheme = scheme;
     const auto t0 = std::chrono::steady_clock::now();
     const auto r = dom::solve_dom(pb, ds);
-    cmp.rows.push_back(vst_row("VST DOM", ds.quadrature + (scheme == dom::Scheme::Step ? ", step" : ", exponential"), r, seconds_since(t0)));
+    cmp.rows.push_back(vst_row("VST DOM", to_string(ds.quadrature) + ", " + to_string(scheme), r, seconds_since(t0)));
   }
   if (fp.medium.scatters()) {
     // fvDOM v1912 drops scattering: the same DOM with sigma_s = 0 (kappa and emission kept) is
@@ -332,7 +332,7 @@ Comparison compare(const Case& c, const fs::path& dir, const CompareSettings& s)
     ds.scheme = dom::Scheme::Step;
     const auto t0 = std::chrono::steady_clock::now();
     const auto r = dom::solve_dom(p2, ds);
-    cmp.rows.push_back(vst_row("VST DOM", ds.quadrature + ", step, scattering left out (as fvDOM)", r, seconds_since(t0)));
+    cmp.rows.push_back(vst_row("VST DOM", to_string(ds.quadrature) + ", step, scattering left out (as fvDOM)", r, seconds_since(t0)));
   }
   if (s.zone) {
     const auto zs = zone::zone_settings(c.solver);

@@ -28,8 +28,10 @@ constexpr double kSigma = 5.670374419e-8;  // W m^-2 K^-4 (CODATA 2018)
 struct ZoneRun {
   explicit ZoneRun(const Case& c) : file(mesh::build_mesh(c)), fp(c, file, 0), result(run(c, fp)) {}
   static transport::TransportResult run(const Case& c, const solver::FrameProblem& fp) {
-    if (c.solver.bands != "grey")
-      throw Error(ErrorCategory::CaseFile, "zone comparisons run in the grey thermal band set, not " + c.solver.bands, {c.file.string()});
+    if (c.solver.bands != BandMode::Grey)
+      throw Error(ErrorCategory::CaseFile,
+                  "zone comparisons run in the grey thermal band set, not " + std::string(to_string(c.solver.bands)),
+                  {c.file.string()});
     return zone::solve_zone(fp.problem, zone::zone_settings(c.solver));
   }
   // Area-weighted mean collided irradiance E_c of the patches of [[surface]] region `name`.
@@ -137,7 +139,7 @@ double coaxial_disks(double r1, double r2, double h) {
 // polygon). Reference: the disk formula for the caps' circumradius (max distance of a cap vertex
 // from the cap centroid) and their distance; the note gives the area deficit 1 - A / (pi r^2).
 Evaluation zone_coaxial_disks(const Case& c) {
-  if (c.solver.bands != "grey")
+  if (c.solver.bands != BandMode::Grey)
     throw Error(ErrorCategory::CaseFile, "zone comparisons run in the grey thermal band set", {c.file.string()});
   if (c.geometry.size() != 1 || !c.enclosures.empty() || !c.obstructions.empty())
     throw Error(ErrorCategory::CaseFile, "zone_coaxial_disks needs one [[geometry]] enclosure and no boxes", {c.file.string()});

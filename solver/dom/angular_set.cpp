@@ -28,58 +28,21 @@ void reflect_octants(const std::vector<glm::dvec3>& d, const std::vector<double>
   }
 }
 
-// Parses "<prefix><int>" and returns the integer, or -1.
-int parse_int(const std::string& s, std::size_t from) {
-  if (from >= s.size() || s.size() - from > 6) return -1;
-  int v = 0;
-  for (std::size_t i = from; i < s.size(); ++i) {
-    if (s[i] < '0' || s[i] > '9') return -1;
-    v = v * 10 + (s[i] - '0');
-  }
-  return v;
-}
-
-struct Spelling {
-  char kind = 0;  // 'S', 'T', 'V' (FVM), 'F' (FDS); 0 = invalid
-  int a = 0, b = 0;
-};
-
-Spelling parse(const std::string& s) {
-  Spelling p;
-  if (s.rfind("FVM", 0) == 0) {
-    const auto x = s.find('x', 3);
-    if (x == std::string::npos) return p;
-    p.a = parse_int(s.substr(0, x), 3);
-    p.b = parse_int(s, x + 1);
-    if (p.a >= 2 && p.a <= 64 && p.a % 2 == 0 && p.b >= 4 && p.b <= 256 && p.b % 4 == 0) p.kind = 'V';
-  } else if (s.rfind("FDS", 0) == 0) {
-    p.a = parse_int(s, 3);
-    if (p.a >= 8 && p.a <= 10000) p.kind = 'F';
-  } else if (!s.empty() && s[0] == 'S') {
-    p.a = parse_int(s, 1);
-    if (p.a >= 2 && p.a <= 16 && p.a % 2 == 0) p.kind = 'S';
-  } else if (!s.empty() && s[0] == 'T') {
-    p.a = parse_int(s, 1);
-    if (p.a >= 1 && p.a <= 20) p.kind = 'T';
-  }
-  return p;
-}
 }  // namespace
 
-bool valid_angular_spelling(const std::string& spelling) { return parse(spelling).kind != 0; }
+bool valid_angular_spelling(std::string_view spelling) { return try_parse_quadrature(spelling).has_value(); }
 
-AngularSet make_angular_set(const std::string& spelling) {
-  const Spelling p = parse(spelling);
-  switch (p.kind) {
-    case 'S': return level_symmetric(p.a);
-    case 'T': return thurgood(p.a);
-    case 'V': return polar_azimuthal(p.a, p.b);
-    case 'F': return fds_angles(p.a);
-    default:
-      throw Error(ErrorCategory::CaseFile, "quadrature '" + spelling +
-                                               "': expected S2..S16 (even), T1..T20, FVM<a>x<b> (a even 2..64, b a "
-                                               "multiple of 4 up to 256) or FDS<n> (8..10000)");
+AngularSet make_angular_set(std::string_view spelling) { return make_angular_set(parse_quadrature(spelling)); }
+
+AngularSet make_angular_set(const QuadratureSpec& q) {
+  switch (q.family) {
+    case QuadratureSpec::Family::LevelSymmetric: return level_symmetric(q.order);
+    case QuadratureSpec::Family::Thurgood: return thurgood(q.order);
+    case QuadratureSpec::Family::PolarAzimuthal: return polar_azimuthal(q.n_theta, q.n_phi);
+    case QuadratureSpec::Family::Fds: return fds_angles(q.order);
   }
+  require(false, "make_angular_set: unknown quadrature family");
+  return {};
 }
 
 AngularSet level_symmetric(int N) {

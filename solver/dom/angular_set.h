@@ -29,9 +29,12 @@
 // FVM / FDS / T_N: the direction of a finite volume is its normalised mean direction
 // ∫ s dw / |∫ s dw|, the weight its exact solid angle.
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <glm/vec3.hpp>
+
+#include "core/solver_settings.h"
 
 namespace vst::dom {
 
@@ -42,10 +45,12 @@ struct AngularSet {
   std::size_t size() const { return dir.size(); }
 };
 
+// The set a parsed name (core/solver_settings.h, the one home of the naming rule) stands for.
+AngularSet make_angular_set(const QuadratureSpec& q);
 // Parses a spelling of the table; throws vst::Error(CaseFile) naming the accepted spellings.
-AngularSet make_angular_set(const std::string& spelling);
+AngularSet make_angular_set(std::string_view spelling);
 // True if make_angular_set accepts the spelling (no set built).
-bool valid_angular_spelling(const std::string& spelling);
+bool valid_angular_spelling(std::string_view spelling);
 
 AngularSet level_symmetric(int N);
 AngularSet thurgood(int N);

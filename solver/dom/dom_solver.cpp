@@ -21,9 +21,9 @@ namespace vst::dom {
 DomSettings dom_settings(const vst::SolverSettings& s) {
   DomSettings d;
   d.quadrature = s.quadrature;
-  d.scheme = s.scheme == "step" ? Scheme::Step : Scheme::Exponential;
+  d.scheme = s.scheme;
   d.sh_order = s.sh_order;
-  d.acceleration = s.acceleration == "none" ? Acceleration::None : Acceleration::Gmres;
+  d.acceleration = s.acceleration;
   d.tolerance = s.tolerance;
   d.max_iterations = s.max_iterations;
   d.krylov_restart = s.krylov_restart;

@@ -7,7 +7,7 @@
 // Settings (DomSettings; case keys in [solver], docs/case-format.md):
 // | field          | case key        | unit | default       | meaning                                        |
 // |----------------|-----------------|------|---------------|------------------------------------------------|
-// | quadrature     | quadrature      | -    | "S8"          | angular set (angular_set.h): S2..S16, T1..T20, |
+// | quadrature     | quadrature      | -    | S8            | angular set (angular_set.h): S2..S16, T1..T20, |
 // |                |                 |      |               | FVM<a>x<b>, FDS<n> (FDS100: FDS's 104 angles)  |
 // | scheme         | scheme          | -    | Exponential   | Step or Exponential (sweep.h), both positive   |
 // | sh_order       | sh_order        | -    | 3             | SH order of the stored collided source when the |
@@ -43,10 +43,11 @@
 
 namespace vst::dom {
 
-enum class Acceleration { Gmres, None };
+// The case's [solver] acceleration, one enum, no mapping.
+using Acceleration = vst::DomAcceleration;
 
 struct DomSettings {
-  std::string quadrature = "S8";
+  QuadratureSpec quadrature;  // S8
   Scheme scheme = Scheme::Exponential;
   int sh_order = 3;
   Acceleration acceleration = Acceleration::Gmres;
@@ -60,7 +61,7 @@ struct DomSettings {
 DomSettings dom_settings(const vst::SolverSettings& s);
 
 // Throws vst::Error(Numerical) naming the tet, direction and band if a radiance comes out
-// negative or not finite; vst::Error(CaseFile) for a bad quadrature spelling.
+// negative or not finite.
 vst::transport::TransportResult solve_dom(const vst::transport::TransportProblem& problem, const DomSettings& settings,
                                           vst::ProgressSink* progress = nullptr);
 

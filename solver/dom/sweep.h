@@ -34,11 +34,13 @@
 
 #include <glm/vec3.hpp>
 
+#include "core/solver_settings.h"
 #include "mesh/tet_mesh.h"
 
 namespace vst::dom {
 
-enum class Scheme { Step, Exponential };
+// The case's [solver] scheme is the sweep's scheme: one enum, no mapping.
+using Scheme = vst::DomScheme;
 
 // Face area vectors (exactly antisymmetric across shared faces) and volumes of a mesh.
 struct SweepGeometry {

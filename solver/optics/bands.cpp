@@ -143,30 +143,20 @@ BandSet BandSet::grey() {
 }
 
 BandSet BandSet::from_settings(const SolverSettings& s) {
-  if (s.bands == "rgb") return rgb();
-  if (s.bands == "grey") return grey();
-  if (s.bands == "spectral") {
-    if (s.spectral_bands < 1 || s.spectral_bands > kMaxBands) {
-      SourceLocation where = s.where;
-      where.key = "solver.spectral_bands";
-      throw Error(ErrorCategory::CaseFile,
-                  "spectral_bands must be between 1 and " + std::to_string(kMaxBands), where);
-    }
-    return spectral(s.spectral_bands);
+  switch (s.bands) {
+    case Mode::Rgb: return rgb();
+    case Mode::Grey: return grey();
+    case Mode::Spectral: break;
   }
-  SourceLocation where = s.where;
-  where.key = "solver.bands";
-  throw Error(ErrorCategory::CaseFile, "unknown band set '" + s.bands + "' (rgb | grey | spectral)", where);
+  if (s.spectral_bands < 1 || s.spectral_bands > kMaxBands) {
+    SourceLocation where = s.where;
+    where.key = "solver.spectral_bands";
+    throw Error(ErrorCategory::CaseFile, "spectral_bands must be between 1 and " + std::to_string(kMaxBands), where);
+  }
+  return spectral(s.spectral_bands);
 }
 
-std::string BandSet::name() const {
-  switch (mode_) {
-    case Mode::Rgb: return "rgb";
-    case Mode::Spectral: return "spectral";
-    case Mode::Grey: return "grey";
-  }
-  return {};
-}
+std::string BandSet::name() const { return to_string(mode_); }
 
 double BandSet::luminance(std::span<const double> v) const {
   require(v.size() == bands_.size(), "band count mismatch in luminance()");

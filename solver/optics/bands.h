@@ -64,7 +64,7 @@ struct Band {
 
 class BandSet {
 public:
-  enum class Mode { Rgb, Spectral, Grey };
+  using Mode = vst::BandMode;  // the case's [solver] bands, one enum, no mapping
 
   static BandSet rgb();
   static BandSet spectral(int n);   // 1 <= n <= kMaxBands

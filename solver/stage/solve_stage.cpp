@@ -26,16 +26,16 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 
 transport::TransportResult solve_collided(const Case& c, const transport::TransportProblem& p, ProgressSink* progress) {
-  const std::string& m = c.solver.method;
 #if VST_HAVE_ZONE
-  if (m == "zone") return zone::solve_zone(p, zone::zone_settings(c.solver), progress);
+  if (c.solver.method == SolverMethod::Zone) return zone::solve_zone(p, zone::zone_settings(c.solver), progress);
 #endif
 #if VST_HAVE_DOM
-  if (m == "dom") return dom::solve_dom(p, dom::dom_settings(c.solver), progress);
+  if (c.solver.method == SolverMethod::Dom) return dom::solve_dom(p, dom::dom_settings(c.solver), progress);
 #endif
   (void)p;
   (void)progress;
-  throw Error(ErrorCategory::NotImplemented, "solver method '" + m + "' is not available in this VST build",
+  throw Error(ErrorCategory::NotImplemented,
+              std::string("solver method '") + to_string(c.solver.method) + "' is not available in this VST build",
               c.solver.where);
 }
 
@@ -85,24 +85,25 @@ double add_direct(const FrameProblem& fp, FrameSolution& f) {
 
 }  // namespace
 
-bool method_available(const std::string& method) {
+bool method_available(SolverMethod method) {
 #if VST_HAVE_ZONE
-  if (method == "zone") return true;
+  if (method == SolverMethod::Zone) return true;
 #endif
 #if VST_HAVE_DOM
-  if (method == "dom") return true;
+  if (method == SolverMethod::Dom) return true;
 #endif
-  return method == "none";
+  return method == SolverMethod::None;
 }
 
 SolutionFile solve_frames(const Case& c, const mesh::MeshFile& file, ProgressSink* progress, double frame_time) {
-  if (c.solver.method != "montecarlo" && !method_available(c.solver.method))
+  if (c.solver.method != SolverMethod::MonteCarlo && !method_available(c.solver.method))
     throw Error(ErrorCategory::NotImplemented,
-                "solver method '" + c.solver.method + "' is not available in this VST build", c.solver.where);
-  if (c.solver.method == "none")
+                std::string("solver method '") + to_string(c.solver.method) + "' is not available in this VST build",
+                c.solver.where);
+  if (c.solver.method == SolverMethod::None)
     throw Error(ErrorCategory::Usage, "[solver] method = \"none\": there is nothing to solve (`vst project` draws "
                                       "direct light only)", c.solver.where);
-  if (c.solver.method == "montecarlo")
+  if (c.solver.method == SolverMethod::MonteCarlo)
     throw Error(ErrorCategory::Usage, "[solver] method = \"montecarlo\" stores no solution: `vst project` renders the "
                                       "path-traced reference images", c.solver.where);
   std::vector<std::size_t> frames;
@@ -142,7 +143,7 @@ SolutionFile solve_frames(const Case& c, const mesh::MeshFile& file, ProgressSin
     check_frame(r.frame, fp.problem.num_bands, (r.sh_order + 1) * (r.sh_order + 1), fp.problem.time);
     spdlog::info("solve {} frame t = {:g} s: {} iterations, residual {:.2e}{}, energy balance {:.2e} (collided), "
                  "{:.2e} (direct); direct {:.2f} s, solve {:.2f} s",
-                 c.solver.method, fp.problem.time, r.iterations, r.residual, r.converged ? "" : " NOT CONVERGED",
+                 to_string(c.solver.method), fp.problem.time, r.iterations, r.residual, r.converged ? "" : " NOT CONVERGED",
                  rep.energy_rel_error, rep.direct_rel_error, rep.seconds_direct, rep.seconds_solve);
     if (out.band_names.empty())
       for (int b = 0; b < fp.bands.size(); ++b) out.band_names.push_back(fp.bands[b].name);
@@ -152,12 +153,12 @@ SolutionFile solve_frames(const Case& c, const mesh::MeshFile& file, ProgressSin
     out.reports.push_back(std::move(rep));
   }
   out.solution = Solution(int(out.band_names.size()), file.mesh.patches.size(), file.mesh.num_tets(), sh_order, times,
-                          c.solver.method);
+                          to_string(c.solver.method));
   for (std::size_t i = 0; i < solved.size(); ++i) out.solution.frames[i] = std::move(solved[i]);
   out.solution.validate();
   out.mesh_fingerprint = mesh_fingerprint(file.mesh);
   out.provenance["case"] = c.file.string();
-  out.provenance["method"] = c.solver.method;
+  out.provenance["method"] = to_string(c.solver.method);
   out.provenance["tolerance"] = std::to_string(c.solver.tolerance);
   out.provenance["max_iterations"] = std::to_string(c.solver.max_iterations);
   out.provenance["seed"] = std::to_string(c.solver.seed);

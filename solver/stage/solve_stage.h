@@ -37,6 +37,6 @@ SolveReport run_solver_stage(const Case& c, const mesh::MeshFile& file, const st
                              ProgressSink* progress, SolutionFile* result = nullptr);
 
 // Whether the case's method is built into this VST (zone, dom), for messages.
-bool method_available(const std::string& method);
+bool method_available(SolverMethod method);
 
 }  // namespace vst::solver

@@ -120,3 +120,103 @@ TEST(Case, OverrideOfUnknownKeyIsRejected) {
   expect_case_error(kMinimal, 0, "unknown key 'patch_sise'", {"mesh.patch_sise=0.25"});
   expect_case_error(kMinimal, 0, "> 0", {"mesh.patch_size=-1"});
 }
+
+// ---- typed [solver] settings (core/solver_settings.h) ------------------------------------
+
+TEST(SolverSettings, EveryEnumKeyParses) {
+  const Case d = parse_case(kMinimal, "ok.toml");
+  EXPECT_EQ(d.solver.method, SolverMethod::Zone);
+  EXPECT_EQ(d.solver.bands, BandMode::Rgb);
+  EXPECT_EQ(d.solver.scheme, DomScheme::Exponential);
+  EXPECT_EQ(d.solver.acceleration, DomAcceleration::Gmres);
+  EXPECT_EQ(to_string(d.solver.quadrature), "S8");
+  for (const auto& s : spellings<SolverMethod>()) {
+    const Case c = parse_case(kMinimal + "[solver]\nmethod = \"" + s.name + "\"\n", "ok.toml");
+    EXPECT_EQ(c.solver.method, s.value) << s.name;
+    EXPECT_EQ(to_string(c.solver.method), std::string(s.name));
+  }
+  for (const auto& s : spellings<BandMode>())
+    EXPECT_EQ(parse_case(kMinimal + "[solver]\nbands = \"" + s.name + "\"\n", "ok.toml").solver.bands, s.value) << s.name;
+  for (const auto& s : spellings<DomScheme>())
+    EXPECT_EQ(parse_case(kMinimal + "[solver]\nscheme = \"" + s.name + "\"\n", "ok.toml").solver.scheme, s.value) << s.name;
+  for (const auto& s : spellings<DomAcceleration>())
+    EXPECT_EQ(parse_case(kMinimal + "[solver]\nacceleration = \"" + s.name + "\"\n", "ok.toml").solver.acceleration,
+              s.value) << s.name;
+  const Case q = parse_case(kMinimal + "[solver]\nquadrature = \"FVM4x8\"\n", "ok.toml");
+  EXPECT_EQ(q.solver.quadrature.family, QuadratureSpec::Family::PolarAzimuthal);
+  EXPECT_EQ(q.solver.quadrature.n_theta, 4);
+  EXPECT_EQ(q.solver.quadrature.n_phi, 8);
+  // The spellings stored in files and logs are the case file's own.
+  EXPECT_STREQ(to_string(SolverMethod::MonteCarlo), "montecarlo");
+  EXPECT_STREQ(to_string(BandMode::Grey), "grey");
+  EXPECT_STREQ(to_string(DomScheme::Step), "step");
+  EXPECT_STREQ(to_string(DomAcceleration::None), "none");
+  // The camera type was an enum already.
+  const Case cam = parse_case(kMinimal + "[[camera]]\nname = \"c\"\ntype = \"equirectangular\"\nposition = [0.5, 0.5, "
+                                         "0.5]\nlook_at = [1, 0.5, 0.5]\n", "ok.toml");
+  EXPECT_EQ(cam.cameras[0].type, Camera::Type::Equirectangular);
+}
+
+TEST(SolverSettings, UnknownValueIsRefusedAtItsLine) {
+  // kMinimal is 4 lines, [solver] line 5, the key line 6.
+  for (const char* key : {"method", "bands", "scheme", "acceleration", "quadrature"}) {
+    SCOPED_TRACE(key);
+    expect_case_error(kMinimal + "[solver]\n" + key + " = \"step_exp\"\n", 6, "solver." + std::string(key));
+  }
+  expect_case_error(kMinimal + "[solver]\nmethod = \"Zone\"\n", 6, "\"Zone\" is not one of \"zone\", \"dom\"");
+  expect_case_error(kMinimal + "[solver]\nscheme = \"upwind\"\n", 6, "\"step\", \"exponential\"");
+  expect_case_error(kMinimal + "[solver]\nquadrature = \"S9\"\n", 6, "quadrature 'S9': expected S2..S16");
+  expect_case_error(kMinimal + "[solver]\nmethod = 3\n", 6, "expected a string");
+}
+
+TEST(SolverSettings, CommandLineOverridesGoThroughTheSameReader) {
+  EXPECT_EQ(parse_case(kMinimal, "ok.toml", {"solver.method=none"}).solver.method, SolverMethod::None);
+  EXPECT_EQ(parse_case(kMinimal, "ok.toml", {"solver.method=\"dom\"", "solver.quadrature=T3"}).solver.quadrature,
+            parse_quadrature("T3"));
+  expect_case_error(kMinimal, 0, "\"fast\" is not one of", {"solver.method=fast"});
+  expect_case_error(kMinimal, 0, "quadrature 'FVM3x8'", {"solver.quadrature=FVM3x8"});
+}
+
+TEST(Quadrature, AcceptsTheDocumentedForms) {
+  using F = QuadratureSpec::Family;
+  struct Good {
+    const char* name;
+    F family;
+    int order, n_theta, n_phi;
+    double directions;
+  };
+  for (const Good& g : {Good{"S2", F::LevelSymmetric, 2, 0, 0, 8}, Good{"S8", F::LevelSymmetric, 8, 0, 0, 80},
+                        Good{"S16", F::LevelSymmetric, 16, 0, 0, 288}, Good{"T1", F::Thurgood, 1, 0, 0, 8},
+                        Good{"T20", F::Thurgood, 20, 0, 0, 3200}, Good{"FVM2x4", F::PolarAzimuthal, 0, 2, 4, 8},
+                        Good{"FVM64x256", F::PolarAzimuthal, 0, 64, 256, 16384}, Good{"FDS8", F::Fds, 8, 0, 0, 8},
+                        Good{"FDS100", F::Fds, 100, 0, 0, 100}, Good{"FDS10000", F::Fds, 10000, 0, 0, 10000}}) {
+    SCOPED_TRACE(g.name);
+    const auto q = try_parse_quadrature(g.name);
+    ASSERT_TRUE(q.has_value());
+    EXPECT_EQ(q->family, g.family);
+    EXPECT_EQ(q->order, g.order);
+    EXPECT_EQ(q->n_theta, g.n_theta);
+    EXPECT_EQ(q->n_phi, g.n_phi);
+    EXPECT_EQ(q->nominal_directions(), g.directions);
+    EXPECT_EQ(to_string(*q), g.name);  // canonical: parse and print round-trip
+    EXPECT_EQ(parse_quadrature(to_string(*q)), *q);
+  }
+}
+
+TEST(Quadrature, RefusesEverythingElseWithItsLocation) {
+  for (const char* bad : {"", "S", "S0", "S3", "S18", "s8", "S-4", "S+4", "S 8", "S8 ", "T0", "T21", "T1.5", "FVM",
+                          "FVM4", "FVMx8", "FVM4x", "FVM3x8", "FVM66x8", "FVM4x6", "FVM4x260", "FVM4x8x", "FDS",
+                          "FDS7", "FDS10001", "FDS1e3", "X8", "S1234567", "LS8"}) {
+    SCOPED_TRACE(bad);
+    EXPECT_FALSE(try_parse_quadrature(bad).has_value());
+    try {
+      parse_quadrature(bad, SourceLocation("case.toml", 12, 14, "solver.quadrature"));
+      ADD_FAILURE() << "accepted";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.category(), ErrorCategory::CaseFile);
+      EXPECT_EQ(e.where().line, 12);
+      EXPECT_NE(std::string(e.what()).find("case.toml:12:14: key 'solver.quadrature'"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("FVM<a>x<b>"), std::string::npos) << e.what();
+    }
+  }
+}

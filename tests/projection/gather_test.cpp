@@ -121,7 +121,7 @@ TEST(Gather, EmittingWallThroughAbsorbingMediumIsAttenuatedPerPixel) {
 
 TEST(Gather, IsothermalMediumInBlackBoxGivesPlanckTimesEmissivityOfTheChord) {
   testing::BoxSceneOptions o;
-  o.bands = "grey";
+  o.bands = BandMode::Grey;
   o.extinction = 1.3;
   o.gas_temperature = 1000;
   o.node_jitter = 0.25;

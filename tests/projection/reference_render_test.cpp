@@ -54,7 +54,7 @@ Light point_light(glm::dvec3 p, double I) {
 
 TEST(ReferenceRender, IsothermalGreyEnclosureIsBlackBodyEverywhere) {
   testing::BoxSceneOptions o;
-  o.bands = "grey";
+  o.bands = BandMode::Grey;
   o.extinction = 1.5;
   o.albedo = 0.5;
   o.asymmetry = 0.6;

@@ -21,7 +21,7 @@ struct BoxScene {
 struct BoxSceneOptions {
   glm::ivec3 cells{4, 4, 4};
   glm::dvec3 size{1, 1, 1};         // m, box from the origin
-  std::string bands = "rgb";        // [solver] bands
+  BandMode bands = BandMode::Rgb;   // [solver] bands
   double extinction = -1;           // 1/m, homogeneous medium (stored as extinction); < 0: none
   double albedo = 0;                // -, single-scattering albedo
   double asymmetry = 0;             // -

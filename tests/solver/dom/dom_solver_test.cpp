@@ -40,7 +40,7 @@ TEST(DomSolver, IsothermalEnclosureStaysInEquilibrium) {
     box.wall_exitance = c.eps * kPi;
     testing::Scene sc(box);
     DomSettings s;
-    s.quadrature = c.q;
+    s.quadrature = parse_quadrature(c.q);
     s.scheme = c.scheme;
     s.tolerance = 1e-10;
     const auto r = solve_dom(sc.problem, s);
@@ -97,7 +97,7 @@ TEST(DomSolver, ResultsDoNotDependOnTheThreadCount) {
   box.node_jitter = 0.3;
   testing::Scene sc(box);
   DomSettings s;
-  s.quadrature = "S6";
+  s.quadrature = parse_quadrature("S6");
   const int saved = omp_get_max_threads();
   omp_set_num_threads(1);
   const auto r1 = solve_dom(sc.problem, s);

@@ -73,7 +73,7 @@ TEST(DomStiff, KrylovAccelerationCutsSweepsAtHighAlbedo) {
       box.rho = 0.8;
       testing::Scene sc(box);
       DomSettings s;
-      s.quadrature = "S4";
+      s.quadrature = parse_quadrature("S4");
       s.tolerance = 1e-6;
       s.max_iterations = 20000;
       const auto rk = solve_dom(sc.problem, s);
@@ -105,7 +105,7 @@ TEST(DomStiff, EnergyBalanceHoldsWhereTheResidualAloneWouldNot) {
       box.rho = 0.5;
       testing::Scene sc(box);
       DomSettings s;
-      s.quadrature = "S4";
+      s.quadrature = parse_quadrature("S4");
       s.tolerance = 1e-3;
       s.max_iterations = 20000;
       const auto r = solve_dom(sc.problem, s);

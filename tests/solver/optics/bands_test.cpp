@@ -96,7 +96,7 @@ TEST(GreyBand, IsOneThermalBand) {
 TEST(BandSetSettings, SelectsAndRejectsWithKey) {
   vst::SolverSettings s;
   EXPECT_EQ(BandSet::from_settings(s).mode(), BandSet::Mode::Rgb);
-  s.bands = "spectral";
+  s.bands = vst::BandMode::Spectral;
   s.spectral_bands = 8;
   EXPECT_EQ(BandSet::from_settings(s).size(), 8);
   s.spectral_bands = 0;
@@ -107,13 +107,7 @@ TEST(BandSetSettings, SelectsAndRejectsWithKey) {
     EXPECT_EQ(e.category(), vst::ErrorCategory::CaseFile);
     EXPECT_EQ(e.where().key, "solver.spectral_bands");
   }
-  s.bands = "hsv";
-  try {
-    BandSet::from_settings(s);
-    FAIL();
-  } catch (const vst::Error& e) {
-    EXPECT_EQ(e.where().key, "solver.bands");
-  }
+  // An unknown band set cannot reach here: the case reader refuses it (tests/core/case_test.cpp).
 }
 
 TEST(BandSpectrum, Arithmetic) {

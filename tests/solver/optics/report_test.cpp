@@ -54,7 +54,7 @@ TEST(OpticsReport, HomogeneousMediumGivesExtinctionAndVisibility) {
   m.type = vst::MediumSettings::Type::Homogeneous;
   m.value = 2e-4;  // kg/m^3
   vst::SolverSettings s;
-  s.bands = "grey";
+  s.bands = vst::BandMode::Grey;
   std::string report = optics_report(m, s);
   // The medium table follows its "kappa[1/m]" header: kappa, sigma_s, K, S_emitting, S_reflecting.
   std::istringstream in(report);
