@@ -110,14 +110,24 @@ QuadratureSpec parse_quadrature(std::string_view name, const SourceLocation& whe
 }
 
 std::string to_string(const QuadratureSpec& q) {
-  switch (q.family) {
-    case QuadratureSpec::Family::LevelSymmetric: return "S" + std::to_string(q.order);
-    case QuadratureSpec::Family::Thurgood: return "T" + std::to_string(q.order);
-    case QuadratureSpec::Family::PolarAzimuthal:
-      return "FVM" + std::to_string(q.n_theta) + "x" + std::to_string(q.n_phi);
-    case QuadratureSpec::Family::Fds: return "FDS" + std::to_string(q.order);
+  using F = QuadratureSpec::Family;
+  const char* prefix = q.family == F::LevelSymmetric ? "S"
+                       : q.family == F::Thurgood     ? "T"
+                       : q.family == F::Fds          ? "FDS"
+                                                     : "FVM";
+  // Reserved and appended piecewise: GCC 12 -O3 warns (-Wrestrict, a false positive) on
+  // "S" + std::to_string(..) and on assigning a short literal.
+  std::string s;
+  s.reserve(24);
+  s.append(prefix);
+  if (q.family == F::PolarAzimuthal) {
+    s.append(std::to_string(q.n_theta));
+    s.push_back('x');
+    s.append(std::to_string(q.n_phi));
+  } else {
+    s.append(std::to_string(q.order));
   }
-  return {};
+  return s;
 }
 
 }  // namespace vst
