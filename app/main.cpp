@@ -1,6 +1,8 @@
 // vst: the thin command-line front end. Subcommands map onto the stages (DESIGN.md):
 //   vst check CASE | mesh CASE | solve CASE | project CASE | run CASE | validate
-// No physics here: parse options, call a stage, report errors as "vst: error: ...".
+// No physics here: parse options, call a stage, report errors as "vst: error: ..." and exit
+// with the error's class (core/error.h exit_code(): 1 input, 2 internal, 3 numerical,
+// 4 unconverged, 5 output, 6 not implemented).
 #include <CLI/CLI.hpp>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
@@ -19,6 +21,7 @@ int main(int argc, char** argv) {
                "Stages: mesh (case -> out/mesh.h5), solve (-> out/solution.h5), project (-> images, sensors)."};
   cli.set_version_flag("--version", std::string("vst ") + app::version() + " (commit " + app::commit() + ")");
   cli.require_subcommand(1);
+  cli.footer(exit_codes_help());
   app::Options opt;
   cli.add_option("-o,--output-dir", opt.output_dir, "Output folder (default: [output] dir of the case, i.e. CASE_DIR/out)");
   cli.add_option("--threads", opt.threads, "Worker threads (default: all cores)")->check(CLI::PositiveNumber);
@@ -78,7 +81,8 @@ int main(int argc, char** argv) {
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return cli.exit(e);
+    // --help and --version exit 0; a command-line mistake is an input error like a case-file one.
+    return cli.exit(e) == 0 ? kExitOk : kExitInput;
   }
 
   try {
@@ -98,10 +102,10 @@ int main(int argc, char** argv) {
     if (*foam_compare) return app::cmd_openfoam_compare(opt, foam);
   } catch (const Error& e) {
     std::fprintf(stderr, "vst: error: %s\n", e.what());
-    return 1;
+    return exit_code(e.category());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "vst: error: internal: %s\n", e.what());
-    return 2;
+    return kExitInternal;
   }
-  return 0;
+  return kExitOk;
 }

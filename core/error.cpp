@@ -10,12 +10,40 @@ const char* to_string(ErrorCategory c) {
     case ErrorCategory::InputFile: return "input file";
     case ErrorCategory::Geometry: return "geometry";
     case ErrorCategory::Numerical: return "numerical";
+    case ErrorCategory::Unconverged: return "not converged";
     case ErrorCategory::Io: return "output";
     case ErrorCategory::Usage: return "usage";
     case ErrorCategory::NotImplemented: return "not implemented";
     case ErrorCategory::Internal: return "internal";
   }
   return "unknown";
+}
+
+int exit_code(ErrorCategory c) {
+  switch (c) {
+    case ErrorCategory::CaseFile:
+    case ErrorCategory::InputFile:
+    case ErrorCategory::Geometry:
+    case ErrorCategory::Usage: return kExitInput;
+    case ErrorCategory::Numerical: return kExitNumerical;
+    case ErrorCategory::Unconverged: return kExitUnconverged;
+    case ErrorCategory::Io: return kExitIo;
+    case ErrorCategory::NotImplemented: return kExitNotImplemented;
+    case ErrorCategory::Internal: return kExitInternal;
+  }
+  return kExitInternal;
+}
+
+const char* exit_codes_help() {
+  return "Exit codes:\n"
+         "  0  success\n"
+         "  1  input error: case file, input file, geometry, command line\n"
+         "  2  internal error (a bug in VST)\n"
+         "  3  numerical failure: the solver broke down (NaN, Inf, negative radiance)\n"
+         "  4  the solve did not converge: solution.h5 is written and marked unconverged; `vst run`\n"
+         "     stops before projection (--allow-unconverged accepts it)\n"
+         "  5  output error: cannot write, or would overwrite without --overwrite\n"
+         "  6  not implemented in this build or version\n";
 }
 
 std::string SourceLocation::str() const {

@@ -2,7 +2,8 @@
 // The one error type of VST. Every failure the user can cause (bad case file, bad input
 // file, impossible geometry, numerical breakdown) is thrown as vst::Error with a category
 // and, where one exists, the place in the input: file, line and key, or file and byte
-// offset. app/main.cpp catches it and prints "vst: error: ..." with a non-zero exit.
+// offset. app/main.cpp catches it and prints "vst: error: ..." and exits with the category's
+// exit_code() below.
 #include <cstdint>
 #include <optional>
 #include <stdexcept>
@@ -15,6 +16,7 @@ enum class ErrorCategory {
   InputFile,  // a file the case names: missing, malformed, truncated, wrong format
   Geometry,   // open or self-intersecting mesh, empty domain, failed boolean or meshing
   Numerical,  // NaN/Inf, negative radiance, solver breakdown
+  Unconverged,  // a solve stopped short of its tolerance or energy balance (its result is written, marked so)
   Io,         // cannot write an output
   Usage,      // command line
   NotImplemented,  // a feature that is not there yet says so
@@ -22,6 +24,21 @@ enum class ErrorCategory {
 };
 
 const char* to_string(ErrorCategory c);
+
+// The exit status of `vst` per class of failure: stable numbers scripts may test, documented
+// in README.md ("Exit codes") and the `vst --help` footer (exit_codes_help()).
+enum ExitCode : int {
+  kExitOk = 0,
+  kExitInput = 1,           // the user's input: CaseFile, InputFile, Geometry, Usage (and command-line syntax)
+  kExitInternal = 2,        // Internal and any other exception: a bug in VST
+  kExitNumerical = 3,       // Numerical: the solver broke down (NaN, Inf, negative radiance)
+  kExitUnconverged = 4,     // Unconverged: a solve stopped short (without --allow-unconverged)
+  kExitIo = 5,              // Io: an output cannot be written (or would be overwritten)
+  kExitNotImplemented = 6,  // NotImplemented: a feature this build or version lacks
+};
+int exit_code(ErrorCategory c);
+// The table above as text, one line per code.
+const char* exit_codes_help();
 
 // Where in the user's input an error lies. Every field is optional.
 struct SourceLocation {

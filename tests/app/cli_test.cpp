@@ -1,5 +1,6 @@
 // The vst command line as a user meets it: bad input gives "vst: error: ..." naming the file,
-// a non-zero exit and no output file; good input gives mesh.h5 + mesh.xdmf.
+// the exit code of its class (core/error.h: 1 input, 3 numerical, 4 unconverged, 5 output) and
+// no output file; good input gives mesh.h5 + mesh.xdmf.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -57,7 +58,7 @@ TEST(Cli, HelpListsEverySubcommand) {
   const CliRun r = run_vst("--help");
   EXPECT_EQ(r.status, 0);
   for (const char* s : {"check", "mesh", "solve", "project", "run", "validate", "--output-dir", "--threads",
-                        "--log-level", "--define"})
+                        "--log-level", "--define", "Exit codes:", "4  the solve did not converge"})
     EXPECT_NE(r.output.find(s), std::string::npos) << s;
 }
 
@@ -66,15 +67,15 @@ TEST(Cli, MissingInputSaysSoAndFails) {
   write(d / "case.toml", kBox);
   // The solver reads the mesh stage's file: without mesh.h5 it says so.
   const CliRun r = run_vst("solve " + (d / "case.toml").string());
-  EXPECT_NE(r.status, 0);
+  EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.output.find("vst: error:"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("run 'vst mesh' first"), std::string::npos) << r.output;
   // The projection reads the mesh stage's file, never its code: without mesh.h5 it says so.
   const CliRun p = run_vst("project " + (d / "case.toml").string());
-  EXPECT_NE(p.status, 0);
+  EXPECT_EQ(p.status, 1);
   EXPECT_NE(p.output.find("run 'vst mesh' first"), std::string::npos) << p.output;
   const CliRun v = run_vst("validate no_such_comparison");
-  EXPECT_NE(v.status, 0);
+  EXPECT_EQ(v.status, 1);
   EXPECT_NE(v.output.find("no comparison of that name"), std::string::npos) << v.output;
 }
 
@@ -98,7 +99,7 @@ TEST(Cli, BadCaseFailsWithLocationAndWritesNothing) {
     write(d / "case.toml", b.text);
     for (const char* sub : {"check", "mesh"}) {
       const CliRun r = run_vst(std::string(sub) + " -o " + (d / "out").string() + " " + (d / "case.toml").string());
-      EXPECT_NE(r.status, 0) << b.text;
+      EXPECT_EQ(r.status, 1) << b.text;
       EXPECT_EQ(r.output.rfind("vst: error: ", 0), 0u) << r.output;
       EXPECT_NE(r.output.find("case.toml"), std::string::npos) << r.output;
       EXPECT_NE(r.output.find(b.needle), std::string::npos) << r.output;
@@ -115,7 +116,7 @@ TEST(Cli, OpenMeshFileIsRejected) {
         "v 0.2 0.4 0.4\nf 1 3 2\nf 1 4 3\nf 1 2 6\nf 1 6 5\nf 2 3 7\nf 2 7 6\nf 3 4 8\nf 3 8 7\nf 4 1 5\nf 4 5 8\n");
   write(d / "case.toml", "schema = 1\n[[enclosure]]\nmin = [0, 0, 0]\nmax = [1, 1, 1]\n[[geometry]]\nfile = \"open.obj\"\n");
   const CliRun r = run_vst("mesh -o " + (d / "out").string() + " " + (d / "case.toml").string());
-  EXPECT_NE(r.status, 0);
+  EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.output.find("open.obj"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(d / "out" / "mesh.h5"));
 }
@@ -133,7 +134,7 @@ TEST(Cli, MeshWritesFilesAndRefusesToOverwriteWithoutFlag) {
   EXPECT_EQ(m.medium_frames[0].size(), m.mesh.num_tets());
   const auto before = fs::last_write_time(d / "out" / "mesh.h5");
   const CliRun again = run_vst("mesh -q " + (d / "case.toml").string());
-  EXPECT_NE(again.status, 0);
+  EXPECT_EQ(again.status, 5);  // an output error: the result would be overwritten
   EXPECT_NE(again.output.find("--overwrite"), std::string::npos) << again.output;
   EXPECT_EQ(fs::last_write_time(d / "out" / "mesh.h5"), before);
   const CliRun forced = run_vst("mesh -q --overwrite " + (d / "case.toml").string());
@@ -154,7 +155,7 @@ TEST(Cli, OverrideChangesTheMesh) {
   EXPECT_GT(b.mesh.num_tets(), a.mesh.num_tets());
   EXPECT_LE(b.stats.max_tet_volume, 0.002 * (1 + 1e-9));
   const CliRun bad = run_vst("mesh -q -D mesh.max_tet_volume=-1 -o " + (d / "c").string() + " " + (d / "case.toml").string());
-  EXPECT_NE(bad.status, 0);
+  EXPECT_EQ(bad.status, 1);
   EXPECT_NE(bad.output.find("mesh.max_tet_volume"), std::string::npos) << bad.output;
 }
 
@@ -189,6 +190,31 @@ resolution = [6, 3]
   // A second run refuses before it starts, so neither mesh.h5 nor the images change.
   const auto before = fs::last_write_time(d / "out" / "mesh.h5");
   const CliRun again = run_vst("run -q " + (d / "case.toml").string());
-  EXPECT_NE(again.status, 0);
+  EXPECT_EQ(again.status, 5);
   EXPECT_EQ(fs::last_write_time(d / "out" / "mesh.h5"), before);
+}
+
+TEST(Cli, ExitCodesSeparateTheClassesOfFailure) {
+  const fs::path d = temp_dir("exit");
+  write(d / "case.toml", kBox);
+  const std::string c = (d / "case.toml").string();
+  // Input: an unknown key, a bad enum value, a command-line mistake.
+  write(d / "bad.toml", kBox + "[solver]\nmetod = \"dom\"\n");
+  EXPECT_EQ(run_vst("check " + (d / "bad.toml").string()).status, 1);
+  write(d / "bad.toml", kBox + "[solver]\nscheme = \"upwind\"\n");
+  const CliRun scheme = run_vst("check " + (d / "bad.toml").string());
+  EXPECT_EQ(scheme.status, 1);
+  EXPECT_NE(scheme.output.find("bad.toml:15"), std::string::npos) << scheme.output;
+  EXPECT_EQ(run_vst("check --no-such-option " + c).status, 1);
+  EXPECT_EQ(run_vst("check -D solver.method=fast " + c).status, 1);
+  // Output: the mesh stage refuses to replace its own result.
+  ASSERT_EQ(run_vst("mesh -q -o " + (d / "out").string() + " " + c).status, 0);
+  EXPECT_EQ(run_vst("mesh -q -o " + (d / "out").string() + " " + c).status, 5);
+  // Numerical: walls so bright (5e307 cd/m^2, reflectance 0.99) that the radiosities overflow.
+  write(d / "hot.toml", kBox + "[[material]]\nname = \"default\"\nreflectance = 0.99\nluminance = 5e307\n");
+  const CliRun hot = run_vst("run -q -o " + (d / "hot").string() + " " + (d / "hot.toml").string());
+  EXPECT_EQ(hot.status, 3) << hot.output;
+  EXPECT_NE(hot.output.find("vst: error: numerical error: zone"), std::string::npos) << hot.output;
+  // Success, also through -D overrides of the typed settings.
+  EXPECT_EQ(run_vst("check -D solver.method=none -D solver.bands=grey " + c).status, 0);
 }
