@@ -33,6 +33,25 @@ void check_overwrite(const Options& o, const Case& c, const fs::path& file) {
                 {file.string()});
 }
 
+// A solve that stopped short of its tolerance or energy balance fails the command (exit 4)
+// unless the user accepts it; solution.h5 is written and marked unconverged either way, so it
+// can be inspected. The solver stage has already warned per frame and band.
+void check_converged(const Options& o, const solver::SolveReport& r, const fs::path& out) {
+  if (r.unconverged.empty()) return;
+  if (o.allow_unconverged) {
+    spdlog::warn("accepting an unconverged solution (--allow-unconverged): {} shortfall(s), first: {}",
+                 r.unconverged.size(), r.unconverged.front());
+    return;
+  }
+  throw Error(ErrorCategory::Unconverged,
+              "the solve stopped short of [solver] tolerance or energy balance in " +
+                  std::to_string(r.unconverged.size()) + " band(s) (" + r.unconverged.front() +
+                  (r.unconverged.size() > 1 ? ", ..." : "") +
+                  "); the solution is written and marked unconverged: raise solver.max_iterations, or pass "
+                  "--allow-unconverged to accept it",
+              {(out / "solution.h5").string()});
+}
+
 // The case as every stage sees it ([fds] expanded), refused up front if it cannot fit in memory.
 Case load_checked_case(const Options& o) {
   Case c = mesh::load_stage_case(o.case_file, o.overrides);
@@ -112,6 +131,7 @@ int cmd_solve(const Options& o) {
   for (const auto& n : report.notes) spdlog::info("left out: {}", n);
   for (const auto& f : report.files) spdlog::info("wrote {}", f.string());
   spdlog::info("solver stage: {:.2f} s", report.seconds);
+  check_converged(o, report, out);
   return 0;
 }
 
@@ -131,6 +151,10 @@ std::optional<solver::SolutionFile> load_solution(const Case& c, const mesh::Mes
     return std::nullopt;
   }
   solver::SolutionFile s = solver::read_solution_file(path);
+  for (std::size_t i = 0; i < s.reports.size(); ++i)
+    for (const std::string& u : s.reports[i].unconverged)
+      spdlog::warn("solution.h5 frame {} is marked unconverged ({}): its images show a field short of [solver] "
+                   "tolerance", i, u);
   if (s.mesh_fingerprint != solver::mesh_fingerprint(m.mesh))
     throw Error(ErrorCategory::InputFile, "solution.h5 was solved on another mesh than mesh.h5: re-run 'vst solve'",
                 {path.string()});
@@ -190,6 +214,7 @@ int cmd_run(const Options& o) {
     const auto report = solver::run_solver_stage(c, m, out, &progress, &s);
     for (const auto& n : report.notes) spdlog::info("left out: {}", n);
     spdlog::info("solver stage: {:.2f} s", report.seconds);
+    check_converged(o, report, out);  // before projection: no images of an unconverged field unless asked
   }
   if (o.until == "solve") {
     spdlog::info("stopped after the solver stage (--until solve)");

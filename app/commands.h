@@ -11,6 +11,7 @@ struct Options {
   std::string log_level = "info";
   std::vector<std::string> overrides;
   bool overwrite = false, quiet = false;
+  bool allow_unconverged = false;  // solve, run: accept (exit 0, go on to projection) an unconverged solve
   std::string camera, until;
   double frame = -1;
   std::vector<std::string> names;  // validate: comparisons to run

@@ -39,6 +39,8 @@ int main(int argc, char** argv) {
   add_case(mesh);
   auto* solve = cli.add_subcommand("solve", "Solver stage: object-space light transport per frame -> out/solution.h5");
   add_case(solve);
+  solve->add_flag("--allow-unconverged", opt.allow_unconverged,
+                  "Exit 0 although a frame stopped short of [solver] tolerance or energy balance");
   auto* project = cli.add_subcommand("project", "Projection stage: images, illuminance grids, sign verdicts");
   add_case(project);
   project->add_option("--camera", opt.camera, "Only this camera");
@@ -46,6 +48,8 @@ int main(int argc, char** argv) {
   auto* run = cli.add_subcommand("run", "All stages in order: mesh, solve, project");
   add_case(run);
   run->add_option("--until", opt.until, "Stop after this stage")->check(CLI::IsMember({"mesh", "solve", "project"}));
+  run->add_flag("--allow-unconverged", opt.allow_unconverged,
+                "Project (and exit 0) although a frame stopped short of [solver] tolerance or energy balance");
   auto* validate = cli.add_subcommand("validate", "Run the validation manifest: error against run time per comparison");
   validate->add_option("names", opt.names, "Only these comparisons (default: all)");
   validate->add_option("--manifest", opt.manifest, "Manifest file (default: the source tree's validation/manifest.toml)");

@@ -441,6 +441,9 @@ void store_band(const transport::TransportProblem& p, const Context& c, const Ba
   }
 }
 
+// The collided energy balance each band is held to, as a multiple of the residual tolerance.
+constexpr double kBalanceFactor = 10;
+
 // Phases 2 to 5 for one band: its system, iterate, store, and the balance check. A small
 // residual need not mean a small energy error: near-conservative scattering makes (I - K)
 // ill-conditioned (the error is ~ residual / (1 - spectral radius)). So after each solve the
@@ -457,7 +460,7 @@ BandIteration solve_band(const Context& c, int band, int sh_order, const std::ve
   BandIteration it;
   if (n > 0) sys.apply(x, true, bvec);  // b = F(0)
   constexpr int kMaxTightenings = 3;
-  const double balance_target = 10 * s.tolerance;
+  const double balance_target = kBalanceFactor * s.tolerance;
   double tolerance = s.tolerance;
   for (int attempt = 0;; ++attempt) {
     if (n > 0) iterate(sys, s, bvec, tolerance, attempt, tot.sweeps, step, x, y, it);
@@ -516,8 +519,11 @@ transport::TransportResult solve_dom(const transport::TransportProblem& p, const
 
   ProgressStep step(progress, "DOM sweeps (" + c.q.name + ", " + std::to_string(c.q.size()) + " directions)", 0);
   Totals tot;
+  r.tolerance = s.tolerance;
+  r.balance_limit = kBalanceFactor * s.tolerance;
   for (int band = 0; band < p.num_bands; ++band) {
     const BandIteration it = solve_band(c, band, r.sh_order, Y, step, tot, r);
+    r.bands.push_back({it.iterations, it.residual, it.converged});
     r.iterations = std::max(r.iterations, it.iterations);
     r.residual = std::max(r.residual, it.residual);
     r.converged = r.converged && it.converged;

@@ -77,6 +77,9 @@ void write_h5(const std::string& tmp, const std::string& display, const Solution
   w.write_integer_attribute("/", "num_patches", std::int64_t(sol.num_patches()));
   w.write_integer_attribute("/", "num_tets", std::int64_t(sol.num_tets()));
   w.write_string_attribute("/", "mesh_fingerprint", s.mesh_fingerprint);
+  bool converged = true;
+  for (const FrameReport& r : s.reports) converged = converged && r.converged;
+  w.write_integer_attribute("/", "converged", converged ? 1 : 0);
   w.create_group("/bands");
   w.write_strings("/bands/names", s.band_names);
   std::vector<double> times;
@@ -101,6 +104,7 @@ void write_h5(const std::string& tmp, const std::string& display, const Solution
       w.write_real_attribute(g, "residual", r.residual);
       w.write_integer_attribute(g, "converged", r.converged ? 1 : 0);
       w.write_real_attribute(g, "energy_rel_error", r.energy_rel_error);
+      w.write_real_attribute(g, "balance_limit", r.balance_limit);
       w.write_real_attribute(g, "direct_rel_error", r.direct_rel_error);
       w.write_real_attribute(g, "seconds_direct", r.seconds_direct);
       w.write_real_attribute(g, "seconds_solve", r.seconds_solve);
@@ -110,6 +114,7 @@ void write_h5(const std::string& tmp, const std::string& display, const Solution
                                     std::pair{"absorbed_gas", &r.absorbed_gas}, std::pair{"escaped", &r.escaped}})
         if (v->size() == nb) w.write_reals(g + "/balance/" + name, {nb}, v->data());
       if (!r.left_out.empty()) w.write_strings(g + "/left_out", r.left_out);
+      if (!r.unconverged.empty()) w.write_strings(g + "/unconverged", r.unconverged);
     }
   }
   w.create_group("/provenance", true);
@@ -237,7 +242,9 @@ SolutionFile read_solution_file(const fs::path& h5_path) {
       if (r.has_attribute(g, "residual")) rep.residual = r.read_real_attribute(g, "residual");
       if (r.has_attribute(g, "converged")) rep.converged = r.read_integer_attribute(g, "converged") != 0;
       if (r.has_attribute(g, "energy_rel_error")) rep.energy_rel_error = r.read_real_attribute(g, "energy_rel_error");
+      if (r.has_attribute(g, "balance_limit")) rep.balance_limit = r.read_real_attribute(g, "balance_limit");
       if (r.has_link(g + "/left_out")) rep.left_out = r.read_strings(g + "/left_out");
+      if (r.has_link(g + "/unconverged")) rep.unconverged = r.read_strings(g + "/unconverged");
       s.reports.push_back(std::move(rep));
     }
     try {

@@ -7,6 +7,7 @@
 // | / attrs format, format_version | "vst-solution", 1     |          |                                      |
 // | / attrs method, sh_order       | string, int           |          | zone | dom | ...; stored SH order     |
 // | / attrs mesh_fingerprint       | string                |          | of the mesh solved (counts + hash)   |
+// | / attrs converged              | int                   |          | 1: every frame converged             |
 // | /bands/names                   | B strings             |          | band names (R G B, grey, ...)        |
 // | /times                         | T f64                 | s        | one per frame                        |
 // | /frame_NNNN/patch_radiance     | P x B f64             | cd/m^2   | indirect reflected radiance          |
@@ -16,7 +17,8 @@
 // | /frame_NNNN/tet_flux           | M x B x 3 f64         | lx       | total q                              |
 // | /frame_NNNN/view/*             | per band M, M x 3, F  |          | the same per band, boundary values   |
 // |                                |                       |          | per face: for ParaView only          |
-// | /frame_NNNN attrs              | iterations, residual, converged, energy_rel_error, seconds ... |
+// | /frame_NNNN attrs              | iterations, residual, converged, energy_rel_error, balance_limit, seconds ... |
+// | /frame_NNNN/unconverged        | strings               |          | why it did not converge (per band)   |
 // | /frame_NNNN/balance/*          | B f64 each            | lm (W)   | source, absorbed_walls, absorbed_gas,|
 // |                                |                       |          | escaped (collided field)             |
 // | /frame_NNNN/left_out           | strings               |          | what the scene did not need          |
@@ -38,8 +40,10 @@ namespace vst::solver {
 struct FrameReport {
   int iterations = 0;
   double residual = 0;
-  bool converged = true;
+  bool converged = true;             // unconverged.empty()
+  std::vector<std::string> unconverged;  // per band short of tolerance or balance (solve_stage.h)
   double energy_rel_error = 0;       // collided field balance (transport/problem.h)
+  double balance_limit = 0;          // what the solver holds the balance to (0: no claim)
   double direct_rel_error = 0;       // direct: |Phi_lights - absorbed/extinguished| / Phi_lights
   double seconds_direct = 0, seconds_solve = 0;
   std::vector<double> source, absorbed_walls, absorbed_gas, escaped;  // per band

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include <spdlog/spdlog.h>
 
@@ -59,6 +60,40 @@ void check_frame(const FrameSolution& f, int bands, int sh_k, double time) {
   for (std::size_t i = 0; i < f.tet_flux.size(); ++i)
     if (!std::isfinite(f.tet_flux[i])) fail("flux of tet", i / 3 / nb);
 }
+
+// Round-off of sums over millions of terms: a balance error below this is never a shortfall,
+// whatever the tolerance (the zone method's balance closes at ~1e-14).
+constexpr double kBalanceRoundOff = 1e-12;
+
+}  // namespace
+
+// A band short of its residual is short of its balance too: said once, as the residual.
+std::vector<std::string> convergence_shortfalls(const transport::TransportResult& r, const optics::BandSet& bands) {
+  std::vector<std::string> out;
+  char buf[200];
+  auto band_name = [&](std::size_t b) { return b < std::size_t(bands.size()) ? bands[int(b)].name : std::to_string(b); };
+  for (std::size_t b = 0; b < r.bands.size(); ++b)
+    if (!r.bands[b].converged) {
+      std::snprintf(buf, sizeof buf, "band %s: residual %.2e after %d iterations, tolerance %.1e",
+                    band_name(b).c_str(), r.bands[b].residual, r.bands[b].iterations, r.tolerance);
+      out.push_back(buf);
+    }
+  if (r.bands.empty() && !r.converged) {
+    std::snprintf(buf, sizeof buf, "residual %.2e after %d iterations, tolerance %.1e", r.residual, r.iterations,
+                  r.tolerance);
+    out.push_back(buf);
+  }
+  const double limit = std::max(r.balance_limit, kBalanceRoundOff);
+  for (std::size_t b = 0; b < r.balance.rel_errors.size() && r.balance_limit > 0; ++b)
+    if (!(r.balance.rel_errors[b] <= limit) && (b >= r.bands.size() || r.bands[b].converged)) {
+      std::snprintf(buf, sizeof buf, "band %s: collided energy balance off by %.2e, limit %.1e", band_name(b).c_str(),
+                    r.balance.rel_errors[b], r.balance_limit);
+      out.push_back(buf);
+    }
+  return out;
+}
+
+namespace {
 
 // Adds the direct parts to the collided ones; returns the direct balance error.
 double add_direct(const FrameProblem& fp, FrameSolution& f) {
@@ -130,8 +165,10 @@ SolutionFile solve_frames(const Case& c, const mesh::MeshFile& file, ProgressSin
     rep.seconds_direct = std::chrono::duration<double>(t1 - t0).count();
     rep.iterations = r.iterations;
     rep.residual = r.residual;
-    rep.converged = r.converged;
+    rep.unconverged = convergence_shortfalls(r, fp.bands);
+    rep.converged = rep.unconverged.empty();
     rep.energy_rel_error = r.balance.rel_error;
+    rep.balance_limit = r.balance_limit;
     rep.source = r.balance.source;
     rep.absorbed_walls = r.balance.absorbed_walls;
     rep.absorbed_gas = r.balance.absorbed_gas;
@@ -143,8 +180,11 @@ SolutionFile solve_frames(const Case& c, const mesh::MeshFile& file, ProgressSin
     check_frame(r.frame, fp.problem.num_bands, (r.sh_order + 1) * (r.sh_order + 1), fp.problem.time);
     spdlog::info("solve {} frame t = {:g} s: {} iterations, residual {:.2e}{}, energy balance {:.2e} (collided), "
                  "{:.2e} (direct); direct {:.2f} s, solve {:.2f} s",
-                 to_string(c.solver.method), fp.problem.time, r.iterations, r.residual, r.converged ? "" : " NOT CONVERGED",
+                 to_string(c.solver.method), fp.problem.time, r.iterations, r.residual, rep.converged ? "" : " NOT CONVERGED",
                  rep.energy_rel_error, rep.direct_rel_error, rep.seconds_direct, rep.seconds_solve);
+    for (const std::string& s : rep.unconverged)
+      spdlog::warn("solve {} frame {} (t = {:g} s) did not converge: {}", to_string(c.solver.method), f,
+                   fp.problem.time, s);
     if (out.band_names.empty())
       for (int b = 0; b < fp.bands.size(); ++b) out.band_names.push_back(fp.bands[b].name);
     sh_order = r.sh_order;
@@ -170,11 +210,14 @@ SolveReport run_solver_stage(const Case& c, const mesh::MeshFile& file, const fs
   const auto t0 = std::chrono::steady_clock::now();
   SolutionFile s = solve_frames(c, file, progress);
   SolveReport report;
-  for (const FrameReport& r : s.reports) {
+  for (std::size_t i = 0; i < s.reports.size(); ++i) {
+    const FrameReport& r = s.reports[i];
     for (const std::string& n : r.left_out)
       if (std::find(report.notes.begin(), report.notes.end(), n) == report.notes.end()) report.notes.push_back(n);
-    if (!r.converged) report.notes.push_back("a frame did not converge within [solver] max_iterations");
+    for (const std::string& u : r.unconverged)
+      report.unconverged.push_back(fmt::format("frame {} (t = {:g} s), {}", i, s.solution.frames[i].time, u));
   }
+  // Written either way, marked unconverged, so the user can inspect what stopped short.
   write_solution_file(out_dir, s, file);
   report.files = {out_dir / "solution.h5", out_dir / "solution.xdmf"};
   report.seconds = seconds_since(t0);

@@ -13,6 +13,12 @@
 // (transport/problem.h) and the direct one, Phi_lights = sum E_direct A + sum beta G_direct V
 // (every photon leaving a light in the closed domain reaches a wall or collides in the gas);
 // NaN, Inf or negative values stop the stage with vst::Error(Numerical).
+// Convergence, one rule for every solver: a frame is unconverged when a band's residual missed
+// [solver] tolerance within max_iterations, or its collided energy balance exceeds what the
+// solver holds it to (TransportResult::balance_limit: 10 x tolerance for DOM and zone; never
+// below 1e-12, round-off). The stage then warns per frame and band with the figures, still
+// writes the solution (frame attribute converged = 0, /frame_NNNN/unconverged, / converged = 0)
+// and lists the shortfalls in SolveReport::unconverged; the caller decides (vst exits 4).
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -20,13 +26,16 @@
 #include "core/case.h"
 #include "mesh/io/mesh_file.h"
 #include "core/progress.h"
+#include "solver/optics/bands.h"
 #include "solver/stage/solution_file.h"
+#include "solver/transport/problem.h"
 
 namespace vst::solver {
 
 struct SolveReport {
   std::vector<std::filesystem::path> files;
-  std::vector<std::string> notes;  // left out, not converged, ...
+  std::vector<std::string> notes;        // what the scene did not need
+  std::vector<std::string> unconverged;  // "frame 0 (t = 0 s), band R: residual ..." per shortfall
   double seconds = 0;
 };
 
@@ -35,6 +44,11 @@ struct SolveReport {
 SolutionFile solve_frames(const Case& c, const mesh::MeshFile& file, ProgressSink* progress, double frame_time = -1);
 SolveReport run_solver_stage(const Case& c, const mesh::MeshFile& file, const std::filesystem::path& out,
                              ProgressSink* progress, SolutionFile* result = nullptr);
+
+// The one convergence rule for every solver (above): why a frame's solve falls short, one line
+// per band, "band R: residual 3.1e-04 after 2 iterations, tolerance 1.0e-12" or "band R:
+// collided energy balance off by 2.0e-05, limit 1.0e-05"; empty: it converged.
+std::vector<std::string> convergence_shortfalls(const transport::TransportResult& r, const optics::BandSet& bands);
 
 // Whether the case's method is built into this VST (zone, dom), for messages.
 bool method_available(SolverMethod method);

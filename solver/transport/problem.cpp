@@ -95,6 +95,7 @@ void compute_energy_balance(const TransportProblem& p, TransportResult& r) {
     e.absorbed_walls.push_back(s.absorbed_walls);
     e.absorbed_gas.push_back(s.absorbed_gas);
     e.escaped.push_back(s.escaped);
+    e.rel_errors.push_back(s.rel_error());
     e.rel_error = std::max(e.rel_error, s.rel_error());
   }
 }

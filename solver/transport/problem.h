@@ -85,15 +85,28 @@ struct TransportProblem {
 // Per band, W or lm (see the header table).
 struct EnergyBalance {
   std::vector<double> source, absorbed_walls, absorbed_gas, escaped;
-  double rel_error = 0;  // max over bands of |source - (walls + gas + escaped)| / source
+  std::vector<double> rel_errors;  // per band, |source - (walls + gas + escaped)| / source
+  double rel_error = 0;  // max over bands of rel_errors
 };
 
+// Where one band's iterative solve stopped.
+struct BandConvergence {
+  int iterations = 0;     // sweeps (DOM) or linear-solver iterations (zone)
+  double residual = 0;    // final relative residual
+  bool converged = true;  // residual within the tolerance before max_iterations
+};
+
+// What a solver returns. Convergence is judged by the solver stage (solve_stage.h) from
+// `bands`, `tolerance`, `balance` and `balance_limit`, so both solvers are held to one rule.
 struct TransportResult {
   solver::FrameSolution frame;  // collided parts, layouts above (tet_source with sh_order)
   int sh_order = 0;
   int iterations = 0;
-  double residual = 0;          // final relative residual of the linear solve
-  bool converged = false;
+  double residual = 0;          // final relative residual of the linear solve (worst band)
+  bool converged = false;       // every band's residual within tolerance
+  std::vector<BandConvergence> bands;  // per band (empty: the solver does not report bands)
+  double tolerance = 0;         // the residual tolerance the solve was asked for
+  double balance_limit = 0;     // relative balance error per band the solver holds (0: no claim)
   EnergyBalance balance;
   std::vector<std::string> left_out;                    // what this scene did not need, and why
   std::vector<std::pair<std::string, double>> metrics;  // name -> value (counts, seconds, sizes)

@@ -202,6 +202,7 @@ Radiosities solve_bands(const transport::TransportProblem& p, const ZoneSettings
       out.arrive[i * NB + std::size_t(b)] = std::max(0.0, y(Eigen::Index(i)));
     }
     out.unknowns = std::max(out.unknowns, rep.unknowns);
+    res.bands[std::size_t(b)] = {rep.iterations, rep.residual, rep.converged};
     res.iterations = std::max(res.iterations, rep.iterations);
     res.residual = std::max(res.residual, rep.residual);
     res.converged = res.converged && rep.converged;
@@ -303,6 +304,11 @@ transport::TransportResult solve_zone(const transport::TransportProblem& p, cons
   require(st.zone_size > 0 && st.rays_per_zone > 0 && st.tolerance > 0 && st.max_iterations > 0,
           "solve_zone: zone_size, rays_per_zone, tolerance and max_iterations must be > 0");
   transport::TransportResult res = empty_result(p);
+  res.bands.assign(std::size_t(p.num_bands), {});
+  res.tolerance = st.tolerance;
+  // The smoothed exchange areas conserve exactly, so the collided field balances to the
+  // linear solve's residual (header); raw ones promise nothing.
+  res.balance_limit = st.smoothing ? 10 * st.tolerance : 0.0;
 
   auto t0 = Clock::now();
   const Zones z = build_zones(p, st);

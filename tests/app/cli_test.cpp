@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 
 #include "mesh/io/mesh_file.h"
+#include "solver/stage/solution_file.h"
 
 namespace fs = std::filesystem;
 
@@ -60,6 +61,9 @@ TEST(Cli, HelpListsEverySubcommand) {
   for (const char* s : {"check", "mesh", "solve", "project", "run", "validate", "--output-dir", "--threads",
                         "--log-level", "--define", "Exit codes:", "4  the solve did not converge"})
     EXPECT_NE(r.output.find(s), std::string::npos) << s;
+  const CliRun solve = run_vst("solve --help");
+  EXPECT_EQ(solve.status, 0);
+  EXPECT_NE(solve.output.find("--allow-unconverged"), std::string::npos) << solve.output;
 }
 
 TEST(Cli, MissingInputSaysSoAndFails) {
@@ -217,4 +221,62 @@ TEST(Cli, ExitCodesSeparateTheClassesOfFailure) {
   EXPECT_NE(hot.output.find("vst: error: numerical error: zone"), std::string::npos) << hot.output;
   // Success, also through -D overrides of the typed settings.
   EXPECT_EQ(run_vst("check -D solver.method=none -D solver.bands=grey " + c).status, 0);
+}
+
+// A DOM solve with too few sweeps for its tolerance: the solution is written and marked, the
+// command warns per frame and band and exits 4; `vst run` stops before the projection.
+TEST(Cli, UnconvergedSolveWarnsAndExits4UnlessAllowed) {
+  const fs::path d = temp_dir("unconverged");
+  write(d / "case.toml", kBox + R"(albedo = 0.95
+[[light]]
+type = "point"
+position = [1.5, 0.5, 0.9]
+intensity = 100
+[[camera]]
+name = "view"
+position = [0.2, 0.5, 0.5]
+look_at = [2, 0.5, 0.5]
+resolution = [8, 6]
+samples_per_pixel = 1
+[solver]
+method = "dom"
+quadrature = "S2"
+tolerance = 1e-12
+max_iterations = 2
+)");
+  const std::string c = (d / "case.toml").string();
+  ASSERT_EQ(run_vst("mesh -q " + c).status, 0);
+  const CliRun r = run_vst("solve -q " + c);
+  EXPECT_EQ(r.status, 4) << r.output;
+  EXPECT_NE(r.output.find("[warning] solve dom frame 0 (t = 0 s) did not converge: band R: residual"),
+            std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--allow-unconverged"), std::string::npos) << r.output;
+  ASSERT_TRUE(fs::exists(d / "out" / "solution.h5"));  // written, to inspect
+  const auto s = vst::solver::read_solution_file(d / "out" / "solution.h5");
+  ASSERT_EQ(s.reports.size(), 1u);
+  EXPECT_FALSE(s.reports[0].converged);
+  EXPECT_FALSE(s.reports[0].unconverged.empty());
+  EXPECT_DOUBLE_EQ(s.reports[0].balance_limit, 1e-11);
+  // Accepted explicitly: exit 0, still marked in the file.
+  const CliRun allowed = run_vst("solve -q --overwrite --allow-unconverged " + c);
+  EXPECT_EQ(allowed.status, 0) << allowed.output;
+  EXPECT_NE(allowed.output.find("accepting an unconverged solution"), std::string::npos) << allowed.output;
+  EXPECT_FALSE(vst::solver::read_solution_file(d / "out" / "solution.h5").reports[0].converged);
+  // The projection of a marked solution says so.
+  const CliRun project = run_vst("project -q " + c);
+  EXPECT_EQ(project.status, 0) << project.output;
+  EXPECT_NE(project.output.find("marked unconverged"), std::string::npos) << project.output;
+  // vst run: stops after the solve, before any image.
+  const CliRun run = run_vst("run -q -o " + (d / "run").string() + " " + c);
+  EXPECT_EQ(run.status, 4) << run.output;
+  EXPECT_TRUE(fs::exists(d / "run" / "solution.h5"));
+  EXPECT_FALSE(fs::exists(d / "run" / "metrics.json"));
+  const CliRun run_allowed = run_vst("run -q --allow-unconverged -o " + (d / "run2").string() + " " + c);
+  EXPECT_EQ(run_allowed.status, 0) << run_allowed.output;
+  EXPECT_TRUE(fs::exists(d / "run2" / "metrics.json"));
+  // Enough sweeps: converged, exit 0, nothing to warn about.
+  const CliRun ok = run_vst("solve -q --overwrite -D solver.tolerance=1e-6 -D solver.max_iterations=500 " + c);
+  EXPECT_EQ(ok.status, 0) << ok.output;
+  EXPECT_EQ(ok.output.find("did not converge"), std::string::npos) << ok.output;
+  EXPECT_TRUE(vst::solver::read_solution_file(d / "out" / "solution.h5").reports[0].converged);
 }

@@ -1,4 +1,4 @@
-vst_test(cli_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/cli_test.cpp LIBS vst_mesh_io LABELS regression)
+vst_test(cli_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/cli_test.cpp LIBS vst_solver_frame vst_mesh_io LABELS regression)
 add_dependencies(cli_test vst)
 # The validation manifest's comparisons, run through the CLI as a user would.
 add_test(NAME validate_manifest COMMAND vst validate)

@@ -6,3 +6,4 @@ foreach(t frame_problem solution_file)
   vst_test(stage_${t}_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/${t}_test.cpp ${VST_STAGE_TEST_SCENES}
            LIBS vst_solver_frame LABELS unit)
 endforeach()
+vst_test(stage_convergence_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/convergence_test.cpp LIBS vst_solver_stage LABELS unit)
