@@ -30,6 +30,7 @@ void reflect_octants(const std::vector<glm::dvec3>& d, const std::vector<double>
 
 }  // namespace
 
+// Names of the sets below come from to_string(QuadratureSpec), the one naming rule.
 bool valid_angular_spelling(std::string_view spelling) { return try_parse_quadrature(spelling).has_value(); }
 
 AngularSet make_angular_set(std::string_view spelling) { return make_angular_set(parse_quadrature(spelling)); }
@@ -154,7 +155,7 @@ AngularSet level_symmetric(int N) {
     require(w.back() > 0, "level_symmetric: a non-positive weight");
   }
   AngularSet s;
-  s.name = "S" + std::to_string(N);
+  s.name = to_string(QuadratureSpec{QuadratureSpec::Family::LevelSymmetric, N});
   reflect_octants(d, w, s);
   return s;
 }
@@ -182,7 +183,7 @@ AngularSet thurgood(int N) {
       if (i + j <= N - 2) add(node(i + 1, j), node(i, j + 1), node(i + 1, j + 1));
     }
   AngularSet s;
-  s.name = "T" + std::to_string(N);
+  s.name = to_string(QuadratureSpec{QuadratureSpec::Family::Thurgood, N});
   reflect_octants(d, w, s);
   return s;
 }
@@ -201,7 +202,7 @@ void add_volume(double th1, double th2, double ph1, double ph2, AngularSet& s) {
 AngularSet polar_azimuthal(int n_theta, int n_phi) {
   require(n_theta >= 2 && n_theta % 2 == 0 && n_phi >= 4 && n_phi % 4 == 0, "polar_azimuthal: bad counts");
   AngularSet s;
-  s.name = "FVM" + std::to_string(n_theta) + "x" + std::to_string(n_phi);
+  s.name = to_string(QuadratureSpec{QuadratureSpec::Family::PolarAzimuthal, 0, n_theta, n_phi});
   for (int i = 0; i < n_theta; ++i)
     for (int j = 0; j < n_phi; ++j)
       add_volume(kPi * i / n_theta, kPi * (i + 1) / n_theta, 2 * kPi * j / n_phi, 2 * kPi * (j + 1) / n_phi, s);
@@ -212,7 +213,7 @@ AngularSet fds_angles(int n) {
   int nt = int(2 * std::lround(1.17 * std::pow(double(n), 1.0 / 2.26) / 2.0));
   nt = std::max(nt, 2);
   AngularSet s;
-  s.name = "FDS" + std::to_string(n);
+  s.name = to_string(QuadratureSpec{QuadratureSpec::Family::Fds, n});
   for (int i = 0; i < nt; ++i) {
     const double th1 = kPi * i / nt, th2 = kPi * (i + 1) / nt;
     const double target = 0.5 * n * (std::cos(th1) - std::cos(th2));
