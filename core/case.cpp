@@ -412,6 +412,20 @@ OutputSettings read_output(TableReader r, const fs::path& folder) {
   return o;
 }
 
+// [projection] keys (issue 16), kept in their own block.
+ProjectionSettings read_projection(TableReader r) {
+  ProjectionSettings p;
+  p.where = r.where();
+  p.direct = r.choice("direct", p.direct, {"deterministic", "montecarlo"});
+  p.aa_pattern = int(r.integer("aa_pattern", p.aa_pattern, 0, 1000000));
+  p.area_nodes = int(r.integer("area_nodes", p.area_nodes, 1, 64));
+  p.scatter_area_nodes = int(r.integer("scatter_area_nodes", p.scatter_area_nodes, 1, 64));
+  p.panel_angle = r.in_range("panel_angle", p.panel_angle, 1e-4, 3.2);
+  p.panel_order = int(r.integer("panel_order", p.panel_order, 1, 16));
+  r.finish();
+  return p;
+}
+
 void check_unique(const std::vector<std::string>& names, const std::vector<SourceLocation>& where, const char* what) {
   std::set<std::string> seen;
   for (std::size_t i = 0; i < names.size(); ++i)
@@ -470,6 +484,7 @@ Case parse_case(const std::string& text, const fs::path& file, const std::vector
   if (r.has("solver")) c.solver = read_solver(r.table("solver"));
   c.output = r.has("output") ? read_output(r.table("output"), c.folder) : OutputSettings{};
   if (!r.has("output")) c.output.dir = c.folder / "out";
+  if (r.has("projection")) c.projection = read_projection(r.table("projection"));
   r.finish();
 
   // ---- cross-checks ----------------------------------------------------------------------

@@ -210,6 +210,17 @@ struct OutputSettings {
   SourceLocation where;
 };
 
+// [projection] (issue 16): how views gather direct light.
+struct ProjectionSettings {
+  std::string direct = "deterministic";  // deterministic | montecarlo (the old stochastic estimator)
+  int aa_pattern = 0;               // deterministic: the one sub-pixel pattern every pixel uses
+  int area_nodes = 4;               // deterministic: k x k nodes per area emitter for wall shading
+  int scatter_area_nodes = 2;       // deterministic: k x k nodes per area emitter for single scattering
+  double panel_angle = 0.1;         // rad, deterministic: widest equiangular Gauss-Legendre panel
+  int panel_order = 2;              // deterministic: Gauss-Legendre points per panel
+  SourceLocation where;
+};
+
 struct Case {
   std::filesystem::path file;       // the case file itself
   std::filesystem::path folder;     // its folder: relative paths resolve against it
@@ -227,6 +238,7 @@ struct Case {
   std::vector<Camera> cameras;
   std::vector<Sensor> sensors;
   OutputSettings output;
+  ProjectionSettings projection;
 
   int material_index(const std::string& name) const;  // -1 if absent
   std::vector<std::filesystem::path> input_files() const;  // the case and every file it names

@@ -29,6 +29,7 @@ Gatherer::Gatherer(const GatherScene& s) : scene_(s) {
   require(s.medium->is_vacuum() || s.medium->num_tets() == mesh.num_tets(), "medium does not match the mesh");
   require(s.surfaces->size() == mesh.patches.size(), "surface shading does not match the mesh patches");
   if (s.direct) require(s.direct->num_bands() == bands_, "direct light has a different band count");
+  if (s.view_direct) require(s.view_direct->num_bands() == bands_, "view direct light has a different band count");
   if (s.solution && !s.solution->empty()) {
     const solver::Solution& sol = *s.solution;
     if (sol.num_bands() != bands_ || sol.num_patches() != mesh.patches.size() || sol.num_tets() != mesh.num_tets())
@@ -49,7 +50,7 @@ GatherSample Gatherer::trace(const glm::dvec3& origin, const glm::dvec3& dir, st
   const direct::MediumOptics& medium = *scene_.medium;
   const bool has_medium = !medium.is_vacuum();
   const bool emission = has_medium && medium.emits() && !use_solution_;
-  const bool scatter = has_medium && medium.scatters() && scene_.direct != nullptr;
+  const bool scatter = has_medium && medium.scatters() && (scene_.direct != nullptr || scene_.view_direct != nullptr);
   const solver::FrameSolution* frame =
       use_solution_ ? &scene_.solution->frames[static_cast<std::size_t>(scene_.solution_frame)] : nullptr;
 
@@ -102,7 +103,9 @@ GatherSample Gatherer::trace(const glm::dvec3& origin, const glm::dvec3& dir, st
     // One estimator call per ray: scatter_samples stratified equiangular distances per light over
     // the whole ray (Kulla & Fajardo 2012), O(samples x lights) shadow rays instead of one per
     // tet per light; its expectation is the per-segment sum it replaces.
-    optics::BandSpectrum ls = scene_.direct->in_scatter_path(origin, dir, path, seed_of(seed, ~std::uint64_t{1}));
+    optics::BandSpectrum ls = scene_.view_direct
+                                  ? scene_.view_direct->in_scatter_path(origin, dir, path)
+                                  : scene_.direct->in_scatter_path(origin, dir, path, seed_of(seed, ~std::uint64_t{1}));
     for (int b = 0; b < nb; ++b) out.radiance[b] += ls[b];
   }
   out.end = w.end;
@@ -121,10 +124,11 @@ GatherSample Gatherer::trace(const glm::dvec3& origin, const glm::dvec3& dir, st
     L = s.open_radiance;
   } else {
     L = scene_.surfaces->emitted(out.hit_patch, out.hit_point);
-    if (scene_.direct) {
+    if (scene_.direct || scene_.view_direct) {
       const glm::dvec3 n_in = -mesh.boundary_face_normal(static_cast<std::size_t>(face));
       direct::ScenePoint p{out.hit_point, last_tet, face};
-      optics::BandSpectrum E = scene_.direct->irradiance(p, n_in, seed_of(seed, ~std::uint64_t{0}));
+      optics::BandSpectrum E = scene_.view_direct ? scene_.view_direct->irradiance(p, n_in)
+                                                  : scene_.direct->irradiance(p, n_in, seed_of(seed, ~std::uint64_t{0}));
       for (int b = 0; b < nb; ++b) L[b] += s.reflectance[b] / std::numbers::pi * E[b];
     }
     if (frame) indirect_.add_radiance(face, out.hit_point, &L[0]);

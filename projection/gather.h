@@ -33,7 +33,8 @@
 // Once every band's optical depth from the eye exceeds 46 (T < 1e-20, the direct engine's
 // cut-off, transmittance.h) further terms are dropped, but the walk goes on to find the wall
 // (sign footprints need it). Seeds: the single-scatter estimator uses mix(seed, ~1), the surface
-// hit mix(seed, ~0), so a sample's value depends only on its seed.
+// hit mix(seed, ~0), so a sample's value depends only on its seed. With GatherScene::view_direct
+// both are deterministic quadratures instead (view_direct.h) and the seed is unused.
 #include <cstdint>
 #include <vector>
 
@@ -44,6 +45,7 @@
 #include "projection/surfaces.h"
 #include "solver/direct/direct_light.h"
 #include "solver/direct/medium_optics.h"
+#include "solver/direct/view_direct.h"
 #include "solver/optics/bands.h"
 #include "solver/solution.h"
 
@@ -54,6 +56,9 @@ struct GatherScene {
   const direct::MediumOptics* medium = nullptr; // required (vacuum allowed)
   const SurfaceShading* surfaces = nullptr;     // required
   const direct::DirectLight* direct = nullptr;  // null: no direct light (a scene without sources)
+  // Set: single scattering and wall irradiance by deterministic quadrature on the per-frame
+  // light depth field (view_direct.h) instead of `direct`'s Monte Carlo; no seed is used.
+  const direct::ViewDirect* view_direct = nullptr;
   const solver::Solution* solution = nullptr;   // null or empty: direct light only
   int solution_frame = -1;                      // frame of `solution` to use
 };

@@ -26,7 +26,9 @@
 #include "projection/surfaces.h"
 #include "projection/tone_map.h"
 #include "solver/direct/medium_optics.h"
+#include "solver/direct/light_depth.h"
 #include "solver/direct/scene_lights.h"
+#include "solver/direct/view_direct.h"
 
 namespace vst::projection {
 namespace fs = std::filesystem;
@@ -217,6 +219,22 @@ ProjectionReport run_projection_stage(const Case& c, const mesh::MeshFile& file,
     scene.medium = &medium;
     scene.surfaces = &surfaces;
     scene.direct = engine ? &*engine : nullptr;
+    // [projection] direct = "deterministic" (default): the light depth field once per frame,
+    // then every view's direct light by quadrature on it (view_direct.h), no random numbers.
+    const bool deterministic = c.projection.direct == "deterministic" && engine && !reference;
+    std::optional<direct::LightDepth> depth;
+    std::optional<direct::ViewDirect> view_direct;
+    if (deterministic) {
+      depth.emplace(walker, medium, lights,
+                    direct::LightDepthSettings{c.projection.scatter_area_nodes, c.projection.area_nodes,
+                                               dsettings.tolerance});
+      view_direct.emplace(walker, medium, lights, *depth,
+                          direct::ViewDirectSettings{c.projection.panel_angle, c.projection.panel_order});
+      scene.view_direct = &*view_direct;
+      report.notes.push_back(frame_label(f) + ": light depth for " + std::to_string(depth->nodes().size()) +
+                             " light nodes x " + std::to_string(depth->num_vertices()) + " vertices in " +
+                             std::to_string(depth->seconds()) + " s");
+    }
     if (solution && !solution->empty()) {
       scene.solution = solution;
       scene.solution_frame = solution->frame_for_time(f.time);
@@ -236,6 +254,7 @@ ProjectionReport run_projection_stage(const Case& c, const mesh::MeshFile& file,
       ro.frame_seed = f.index;
       ro.frame_label = label;
       ro.tracked_regions = tracked;
+      if (deterministic) ro.fixed_pattern = static_cast<std::uint32_t>(c.projection.aa_pattern);
       RenderResult r;
       std::optional<BandImage> std_error;
 #if VST_HAVE_MONTECARLO
@@ -308,6 +327,9 @@ ProjectionReport run_projection_stage(const Case& c, const mesh::MeshFile& file,
         ++report.signs;
       }
     }
+    if (view_direct)
+      report.notes.push_back(label + ": deterministic direct light took " + std::to_string(view_direct->exact_walks()) +
+                             " exact shadow walks (tets crossed by a shadow edge)");
 
     if (do_sensors)
       for (const Sensor& s : c.sensors) {

@@ -42,7 +42,8 @@ RenderResult render(const CameraModel& camera, const Gatherer& gatherer, std::in
       try {
         for (int x = 0; x < W; ++x) {
           const std::size_t pix = static_cast<std::size_t>(y) * static_cast<std::size_t>(W) + static_cast<std::size_t>(x);
-          const std::uint32_t pattern = camera.pixel_pattern(x, y, options.frame_seed);
+          const std::uint32_t pattern =
+              options.fixed_pattern ? *options.fixed_pattern : camera.pixel_pattern(x, y, options.frame_seed);
           double* value = out.image.pixel(x, y);
           for (int s = 0; s < spp; ++s) {
             const ViewRay ray = camera.pixel_ray(x, y, cmj_sample(static_cast<std::uint32_t>(s), static_cast<std::uint32_t>(spp), pattern));

@@ -11,6 +11,7 @@
 // ray ended on that region and the sum of the emitted luminance (unattenuated, surfaces.h) at
 // those hits: signs.h finds the sign's footprint and its pictogram parts from them.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,9 @@ struct RenderOptions {
   std::uint64_t frame_seed = 0;     // mixes into every pixel's seed (the frame index)
   std::string frame_label;          // for messages, e.g. "frame 0 (t = 0 s)"
   std::vector<int> tracked_regions; // [[surface]] region indices to record coverage for
+  // Set: every pixel uses this one sample pattern (a fixed CMJ pattern, the same sub-pixel
+  // positions in every pixel and frame) instead of a pattern seeded per pixel and frame.
+  std::optional<std::uint32_t> fixed_pattern;
 };
 
 struct RegionCoverage {

@@ -1,0 +1,79 @@
+#pragma once
+// The view-independent part of the direct light (DESIGN.md, solver/): per point-like source the
+// optical depth from the source to every tet vertex, computed once per frame, so that views
+// need no shadow ray where a tet sees the source from all of its vertices.
+//
+// Sources ("nodes"):
+// | light kind | nodes                                                                      |
+// |------------|----------------------------------------------------------------------------|
+// | point-like | the light itself (point, spot, IES, EULUMDAT), weight 1                     |
+// | area       | k x k midpoint nodes of the rectangle (k = surface_nodes for the wall       |
+// |            | shading, scatter_nodes for single scattering along view rays); each node    |
+// |            | carries the mean radiance over its cell (8 x 8 sub-points: a texture's flux  |
+// |            | is kept) and the cell area; it sits 1e-6 m in front of the emitter          |
+//
+// Stored per node n, vertex v and band b: the path-mean extinction
+//   g(n, v, b) = tau(n -> v, b) / |x_v - x_n|    (1/m), +inf where a wall blocks the path,
+// by one exact walk from the node to the vertex (Beer-Lambert over the tets it crosses). A
+// view interpolates g barycentrically inside a tet and takes tau(x) = g(x) |x - x_n|: exact for
+// a homogeneous medium at any distance from the source (tau = beta r), and smooth where the
+// medium varies, where interpolating tau itself would miss its 1/r curvature near the lamp.
+// Walks stop where every band's depth passes 46 (T < 1e-20); g is then that partial mean.
+// Storage: nodes x vertices x bands doubles (layout [node][vertex][band]), so it can be written
+// to solution.h5 as one dataset per frame.
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include "mesh/field/tet_walker.h"
+#include "solver/direct/medium_optics.h"
+#include "solver/direct/scene_lights.h"
+
+namespace vst::direct {
+
+struct LightDepthSettings {
+  int scatter_nodes = 2;   // k: k x k nodes per area emitter for single scattering
+  int surface_nodes = 4;   // k: k x k nodes per area emitter for wall shading
+  double tolerance = 1e-9; // relative reach tolerance of a walk (transmittance.h)
+};
+
+struct LightNode {
+  std::size_t light = 0;      // index in SceneLights
+  glm::dvec3 position{0};     // m
+  std::int32_t tet = -1;      // tet containing position (-1: outside the fluid, sees nothing)
+  bool for_scatter = true, for_surface = true;
+  // Area nodes: cell-mean radiance (cd/m^2 per band) times the cell area (m^2); emits along
+  // `normal` (unit, into the fluid) with the cosine law.
+  optics::BandSpectrum radiance_area;
+  glm::dvec3 normal{0};
+};
+
+class LightDepth {
+public:
+  LightDepth() = default;
+  // One walk per node and vertex (OpenMP over vertices).
+  LightDepth(const mesh::TetWalker& walker, const MediumOptics& medium, const SceneLights& lights,
+             LightDepthSettings settings = {});
+
+  const std::vector<LightNode>& nodes() const { return nodes_; }
+  int num_bands() const { return bands_; }
+  std::size_t num_vertices() const { return vertices_; }
+  // Path-mean extinction node -> vertex (1/m), +inf if blocked.
+  const double* mean_extinction(std::size_t node, std::int32_t vertex) const {
+    return &g_[(node * vertices_ + std::size_t(vertex)) * std::size_t(bands_)];
+  }
+  bool blocked(std::size_t node, std::int32_t vertex) const { return !(mean_extinction(node, vertex)[0] < 1e300); }
+  double seconds() const { return seconds_; }
+  std::uint64_t walks() const { return std::uint64_t(nodes_.size()) * vertices_; }
+
+private:
+  std::vector<LightNode> nodes_;
+  std::vector<double> g_;
+  int bands_ = 0;
+  std::size_t vertices_ = 0;
+  double seconds_ = 0;
+};
+
+}  // namespace vst::direct

@@ -1,0 +1,241 @@
+// Deterministic single scattering and wall irradiance for views (view_direct.h).
+#include "solver/direct/view_direct.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
+
+#include "core/error.h"
+#include "solver/direct/cone_clip.h"
+
+namespace vst::direct {
+namespace {
+
+constexpr double kWeightFloor = 1e-12;  // barycentric weight below which a vertex does not count
+
+}  // namespace
+
+ViewDirect::ViewDirect(const mesh::TetWalker& walker, const MediumOptics& medium, const SceneLights& lights,
+                       const LightDepth& depth, ViewDirectSettings settings)
+    : walker_(walker), mesh_(walker.mesh()), medium_(medium), lights_(lights), depth_(depth), settings_(settings),
+      transmittance_(walker, medium) {
+  require(settings.order >= 1 && settings.order <= 16 && settings.max_panel_angle > 0,
+          "ViewDirectSettings: order in 1..16 and max_panel_angle > 0");
+  require(depth.num_bands() == medium.num_bands() && depth.num_vertices() == mesh_.points.size(),
+          "ViewDirect: light depth of another mesh or band set");
+  rule_ = optics::gauss_legendre(settings.order);
+}
+
+std::uint64_t ViewDirect::exact_walks() const { return exact_walks_.load(std::memory_order_relaxed); }
+
+void ViewDirect::barycentric(std::int32_t t, const glm::dvec3& p, double* lambda) const {
+  const auto& v = mesh_.tets[std::size_t(t)];
+  const glm::dvec3 p0 = mesh_.points[std::size_t(v[0])];
+  const glm::dmat3 m(mesh_.points[std::size_t(v[1])] - p0, mesh_.points[std::size_t(v[2])] - p0,
+                     mesh_.points[std::size_t(v[3])] - p0);
+  const glm::dvec3 l = glm::inverse(m) * (p - p0);
+  lambda[0] = 1.0 - l.x - l.y - l.z;
+  lambda[1] = l.x;
+  lambda[2] = l.y;
+  lambda[3] = l.z;
+}
+
+bool ViewDirect::emitted(std::size_t n, const glm::dvec3& wi, double* value) const {
+  const LightNode& node = depth_.nodes()[n];
+  const SceneLight& l = lights_[node.light];
+  const int nb = num_bands();
+  if (l.kind == SceneLight::Kind::Point) {
+    const double iy = l.point->luminous_intensity(-wi);
+    if (!(iy > 0)) return false;
+    for (int b = 0; b < nb; ++b) value[b] = l.point->chromaticity()[b] * iy;
+    return true;
+  }
+  // Area node: Lambertian cell, I = L A_cell cos_l towards -wi.
+  const double cos_l = -glm::dot(wi, node.normal);
+  if (!(cos_l > 0)) return false;
+  for (int b = 0; b < nb; ++b) value[b] = node.radiance_area[b] * cos_l;
+  return true;
+}
+
+bool ViewDirect::light_transmittance(std::size_t n, const ScenePoint& x, const double* lambda, const glm::dvec3& wi,
+                                     double r, double* T) const {
+  const LightNode& node = depth_.nodes()[n];
+  const int nb = num_bands();
+  if (node.tet == x.tet) {
+    // The node lies in this (convex) tet: one straight chord, tau = beta r exactly.
+    for (int b = 0; b < nb; ++b) T[b] = std::exp(-medium_.extinction(x.tet, b) * r);
+    return true;
+  }
+  const auto& v = mesh_.tets[std::size_t(x.tet)];
+  int used = 0, blocked = 0;
+  for (int k = 0; k < 4; ++k)
+    if (lambda[k] > kWeightFloor) {
+      ++used;
+      blocked += depth_.blocked(n, v[std::size_t(k)]) ? 1 : 0;
+    }
+  if (used == 0 || blocked == used) return false;
+  if (blocked > 0) {
+    // Mixed visibility: a shadow edge crosses this tet, so the exact walk draws it.
+    exact_walks_.fetch_add(1, std::memory_order_relaxed);
+    const BandSpectrum t = transmittance_.along(x, wi, r);
+    for (int b = 0; b < nb; ++b) T[b] = t[b];
+    return true;
+  }
+  for (int b = 0; b < nb; ++b) {
+    double g = 0;
+    for (int k = 0; k < 4; ++k)
+      if (lambda[k] > kWeightFloor) g += lambda[k] * depth_.mean_extinction(n, v[std::size_t(k)])[b];
+    T[b] = std::exp(-g * r);
+  }
+  return true;
+}
+
+BandSpectrum ViewDirect::irradiance(const ScenePoint& x, const glm::dvec3& normal) const {
+  const int nb = num_bands();
+  BandSpectrum sum(nb);
+  ScenePoint p = x;
+  if (p.tet < 0) p.tet = walker_.locate(p.position);
+  if (p.tet < 0) return sum;
+  double lambda[4];
+  barycentric(p.tet, p.position, lambda);
+  double value[optics::kMaxBands], T[optics::kMaxBands];
+  for (std::size_t n = 0; n < depth_.nodes().size(); ++n) {
+    const LightNode& node = depth_.nodes()[n];
+    if (!node.for_surface) continue;
+    const glm::dvec3 to = node.position - p.position;
+    const double r = glm::length(to);
+    if (!(r > 0)) continue;
+    const glm::dvec3 wi = to / r;
+    const double cos_n = glm::dot(normal, wi);
+    if (!(cos_n > 0) || !emitted(n, wi, value)) continue;
+    if (!light_transmittance(n, p, lambda, wi, r, T)) continue;
+    for (int b = 0; b < nb; ++b) sum[b] += value[b] * T[b] * cos_n / (r * r);
+  }
+  return sum;
+}
+
+BandSpectrum ViewDirect::in_scatter_path(const glm::dvec3& o, const glm::dvec3& dir,
+                                         std::span<const PathSegment> segs) const {
+  const int nb = num_bands();
+  const std::size_t nbs = std::size_t(nb);
+  BandSpectrum sum(nb);
+  if (medium_.is_vacuum() || !medium_.scatters() || segs.empty()) return sum;
+  const glm::dvec3 d = glm::normalize(dir);
+
+  // Step 1: the eye's optical depth at each segment start (exact, piecewise-constant beta) and
+  // which segments scatter at all.
+  std::vector<double> tau(segs.size() * nbs);
+  std::vector<char> scatters(segs.size(), 0);
+  double acc[optics::kMaxBands] = {};
+  for (std::size_t i = 0; i < segs.size(); ++i) {
+    const PathSegment& g = segs[i];
+    const double l = std::max(0.0, g.t1 - g.t0);
+    for (int b = 0; b < nb; ++b) {
+      tau[i * nbs + std::size_t(b)] = acc[b];
+      if (g.tet < 0) continue;
+      acc[b] += medium_.extinction(g.tet, b) * l;
+      if (l > 0 && medium_.sigma_s(g.tet, b) > 0) scatters[i] = 1;
+    }
+  }
+  // Step 2: barycentrics at both ends of each scattering segment (shared by every node): the
+  // interpolated light depth is affine in s inside a tet.
+  std::vector<double> lam(segs.size() * 8, 0.0);
+  for (std::size_t i = 0; i < segs.size(); ++i)
+    if (scatters[i]) {
+      barycentric(segs[i].tet, o + segs[i].t0 * d, &lam[i * 8]);
+      barycentric(segs[i].tet, o + segs[i].t1 * d, &lam[i * 8 + 4]);
+    }
+
+  // Step 3: per scatter node, per segment, Gauss-Legendre panels in the equiangular variable.
+  const double t_begin = segs.front().t0, t_end = segs.back().t1;
+  const double max_du = settings_.max_panel_angle;
+  double value[optics::kMaxBands], T[optics::kMaxBands], g0[optics::kMaxBands], g1[optics::kMaxBands];
+  for (std::size_t n = 0; n < depth_.nodes().size(); ++n) {
+    const LightNode& node = depth_.nodes()[n];
+    if (!node.for_scatter) continue;
+    const SceneLight& light = lights_[node.light];
+    const glm::dvec3 c = node.position;
+    const double s_f = glm::dot(c - o, d);
+    // A ray through the source itself has an infinite integral; 1 nm keeps it finite.
+    const double h = std::max(glm::length(c - o - s_f * d), 1e-9);
+    double a = t_begin, b = t_end;
+    // Only the lit part of the ray scatters a spot's light (its intensity is 0 outside the cone).
+    if (light.kind == SceneLight::Kind::Point && light.cone_cos > 0 &&
+        !clip_to_cone(o, d, c, light.cone_axis, light.cone_cos, a, b))
+      continue;
+    for (std::size_t i = 0; i < segs.size(); ++i) {
+      if (!scatters[i]) continue;
+      const PathSegment& seg = segs[i];
+      const double s0 = std::max(seg.t0, a), s1 = std::min(seg.t1, b);
+      if (!(s1 > s0)) continue;
+      const double u0 = std::atan((s0 - s_f) / h), u1 = std::atan((s1 - s_f) / h), du = u1 - u0;
+      if (!(du > 0)) continue;
+      // Light depth mode for this segment (view_direct.h table).
+      const double* l0 = &lam[i * 8];
+      const double* l1 = &lam[i * 8 + 4];
+      double lmax[4];
+      for (int k = 0; k < 4; ++k) lmax[k] = std::max(l0[k], l1[k]);
+      const auto& tv = mesh_.tets[std::size_t(seg.tet)];
+      const bool in_tet = node.tet == seg.tet;
+      int used = 0, blocked = 0;
+      for (int k = 0; k < 4; ++k)
+        if (lmax[k] > kWeightFloor) {
+          ++used;
+          blocked += depth_.blocked(n, tv[std::size_t(k)]) ? 1 : 0;
+        }
+      if (!in_tet && (used == 0 || blocked == used)) continue;
+      const bool exact = !in_tet && blocked > 0;
+      if (!in_tet && !exact)
+        for (int bd = 0; bd < nb; ++bd) {
+          g0[bd] = g1[bd] = 0;
+          for (int k = 0; k < 4; ++k) {
+            const double gv = depth_.mean_extinction(n, tv[std::size_t(k)])[bd];
+            if (l0[k] > kWeightFloor) g0[bd] += l0[k] * gv;
+            if (l1[k] > kWeightFloor) g1[bd] += l1[k] * gv;
+          }
+        }
+      const double inv_len = 1.0 / (seg.t1 - seg.t0);
+      const int panels = std::max(1, int(std::ceil(du / max_du)));
+      const bool one_point = du < 0.125 * max_du;
+      const int q = one_point ? 1 : int(rule_.x.size());
+      const double pw = du / panels;
+      for (int p = 0; p < panels; ++p)
+        for (int k = 0; k < q; ++k) {
+          const double xk = one_point ? 0.0 : rule_.x[std::size_t(k)], wk = one_point ? 2.0 : rule_.w[std::size_t(k)];
+          const double u = u0 + pw * (p + 0.5 * (1.0 + xk));
+          const double s = std::clamp(s_f + h * std::tan(u), s0, s1);
+          const glm::dvec3 x = o + s * d, v = c - x;
+          const double r = glm::length(v);
+          if (!(r > 0)) continue;
+          const glm::dvec3 wi = v / r;
+          if (!emitted(n, wi, value)) continue;
+          const double f = (s - seg.t0) * inv_len;
+          if (in_tet) {
+            for (int bd = 0; bd < nb; ++bd) T[bd] = medium_.extinction(seg.tet, bd) * r;  // depths
+          } else if (exact) {
+            exact_walks_.fetch_add(1, std::memory_order_relaxed);
+            const BandSpectrum t = transmittance_.along(ScenePoint{x, seg.tet, -1}, wi, r);
+            for (int bd = 0; bd < nb; ++bd) T[bd] = t[bd] > 0 ? -std::log(t[bd]) : 1e300;
+          } else {
+            for (int bd = 0; bd < nb; ++bd) T[bd] = (g0[bd] + f * (g1[bd] - g0[bd])) * r;
+          }
+          // ds = r^2 / h du: the source's 1/r^2 cancels, the weight is (pw / 2) w_k / h.
+          const double w = 0.5 * pw * wk / h;
+          const double mu = glm::dot(wi, d);
+          for (int bd = 0; bd < nb; ++bd) {
+            const double sig = medium_.sigma_s(seg.tet, bd);
+            if (!(sig > 0) || value[bd] == 0) continue;
+            const double depth = tau[i * nbs + std::size_t(bd)] + medium_.extinction(seg.tet, bd) * (s - seg.t0) + T[bd];
+            sum[bd] += std::exp(-depth) * sig * medium_.phase(bd).eval(mu) * value[bd] * w;
+          }
+        }
+    }
+  }
+  return sum;
+}
+
+}  // namespace vst::direct

@@ -1,0 +1,81 @@
+#pragma once
+// Deterministic direct light for views: single scattering along a walked view ray and the
+// direct irradiance at a wall hit, from the per-frame light depth field (light_depth.h). No
+// random numbers: a view's value depends only on the ray.
+//
+// Single scattering along x(s) = o + s d, per light node n at c (foot s_f = (c - o).d, distance
+// h from the ray), with the equiangular change of variable u = atan((s - s_f) / h), ds = r^2/h du
+// (Kulla & Fajardo 2012, eq. 4), which takes the 1/r^2 of the source out of the integrand:
+//   L_s = sum_n  ∫ T_eye(s) sigma_s(s) p(w_i . d) I_n(-w_i) T_n(s) / h du
+// (I_n: intensity of a point-like light; area node: L A_cell cos_l). The u-range of each tet
+// segment (where sigma_s, the eye's slope and the light's interpolated depth kink) is split
+// into panels of at most max_panel_angle and each integrated by Gauss-Legendre with `order`
+// points (1 point where the segment spans under an eighth of a panel). Near the foot point the
+// u-range per metre is largest (1/h), so the rule refines itself where the glow peaks.
+//
+// The light's transmittance T_n(s) in tet k:
+// | case                                        | T_n                                          |
+// |---------------------------------------------|----------------------------------------------|
+// | the node lies in tet k                      | e^{-beta_k r} (exact: one straight chord)    |
+// | every vertex of k (weight > 1e-12) sees n   | e^{-g(x) r}, g barycentric from the vertices |
+// | some vertex blocked (a shadow edge crosses) | an exact shadow walk (Transmittance::along)  |
+// The wall hit uses the same three cases on its tet (the vertex off the face has weight 0), so
+// shadows stay as sharp as the exact walks that draw them.
+// Limits: a shadow that falls wholly between a tet's vertices (an obstruction smaller than the
+// tets around it), or light that reaches a tet all of whose vertices are blocked (a slit
+// narrower than the tets), is missed; the mesher's refinement near obstructions keeps those rare.
+#include <atomic>
+#include <cstdint>
+#include <span>
+
+#include <glm/vec3.hpp>
+
+#include "solver/direct/direct_light.h"
+#include "solver/direct/light_depth.h"
+
+namespace vst::direct {
+
+struct ViewDirectSettings {
+  double max_panel_angle = 0.1;  // rad, largest u-width of one Gauss-Legendre panel
+  int order = 2;                 // Gauss-Legendre points per panel
+};
+
+class ViewDirect {
+public:
+  // walker, medium, lights and depth must outlive this object; depth built from the same.
+  ViewDirect(const mesh::TetWalker& walker, const MediumOptics& medium, const SceneLights& lights,
+             const LightDepth& depth, ViewDirectSettings settings = {});
+
+  int num_bands() const { return medium_.num_bands(); }
+  // Single scattering reaching `origin` along unit dir, eye transmittance applied; segments as
+  // for DirectLight::in_scatter_path (sorted, contiguous, up to the wall or the cut-off).
+  BandSpectrum in_scatter_path(const glm::dvec3& origin, const glm::dvec3& dir,
+                               std::span<const PathSegment> segments) const;
+  // Direct irradiance (lx) on the plane of unit `normal` at x (x.tet: the tet the view ray
+  // ended in; x.boundary_face: the wall face), from the surface nodes.
+  BandSpectrum irradiance(const ScenePoint& x, const glm::dvec3& normal) const;
+  // Shadow walks taken in mixed-visibility tets so far (a figure for the log).
+  std::uint64_t exact_walks() const;
+
+private:
+  // Barycentric coordinates of p in tet t.
+  void barycentric(std::int32_t t, const glm::dvec3& p, double* lambda) const;
+  // Transmittance node -> x per band (x in tet t with barycentrics lambda).
+  // Returns false (T = 0) where every weighted vertex is blocked.
+  bool light_transmittance(std::size_t node, const ScenePoint& x, const double* lambda, const glm::dvec3& wi,
+                           double r, double* T) const;
+  // What node n sends towards x along -wi, before transmittance and 1/r^2 (cd per band).
+  bool emitted(std::size_t node, const glm::dvec3& wi, double* value) const;
+
+  const mesh::TetWalker& walker_;
+  const mesh::TetMesh& mesh_;
+  const MediumOptics& medium_;
+  const SceneLights& lights_;
+  const LightDepth& depth_;
+  ViewDirectSettings settings_;
+  Transmittance transmittance_;
+  optics::GaussLegendreRule rule_;
+  mutable std::atomic<std::uint64_t> exact_walks_{0};
+};
+
+}  // namespace vst::direct
