@@ -217,7 +217,7 @@ struct ProjectionSettings {
   int area_nodes = 4;               // deterministic: k x k nodes per area emitter for wall shading
   int scatter_area_nodes = 2;       // deterministic: k x k nodes per area emitter for single scattering
   double panel_angle = 0.1;         // rad, deterministic: widest equiangular Gauss-Legendre panel
-  int panel_order = 2;              // deterministic: Gauss-Legendre points per panel
+  int panel_order = 3;              // deterministic: Gauss-Legendre points per panel
   SourceLocation where;
 };
 

@@ -172,8 +172,6 @@ BandSpectrum ViewDirect::in_scatter_path(const glm::dvec3& o, const glm::dvec3& 
       const PathSegment& seg = segs[i];
       const double s0 = std::max(seg.t0, a), s1 = std::min(seg.t1, b);
       if (!(s1 > s0)) continue;
-      const double u0 = std::atan((s0 - s_f) / h), u1 = std::atan((s1 - s_f) / h), du = u1 - u0;
-      if (!(du > 0)) continue;
       // Light depth mode for this segment (view_direct.h table).
       const double* l0 = &lam[i * 8];
       const double* l1 = &lam[i * 8 + 4];
@@ -199,40 +197,76 @@ BandSpectrum ViewDirect::in_scatter_path(const glm::dvec3& o, const glm::dvec3& 
           }
         }
       const double inv_len = 1.0 / (seg.t1 - seg.t0);
-      const int panels = std::max(1, int(std::ceil(du / max_du)));
-      const bool one_point = du < 0.125 * max_du;
-      const int q = one_point ? 1 : int(rule_.x.size());
-      const double pw = du / panels;
-      for (int p = 0; p < panels; ++p)
-        for (int k = 0; k < q; ++k) {
-          const double xk = one_point ? 0.0 : rule_.x[std::size_t(k)], wk = one_point ? 2.0 : rule_.w[std::size_t(k)];
-          const double u = u0 + pw * (p + 0.5 * (1.0 + xk));
-          const double s = std::clamp(s_f + h * std::tan(u), s0, s1);
-          const glm::dvec3 x = o + s * d, v = c - x;
-          const double r = glm::length(v);
-          if (!(r > 0)) continue;
-          const glm::dvec3 wi = v / r;
-          if (!emitted(n, wi, value)) continue;
-          const double f = (s - seg.t0) * inv_len;
-          if (in_tet) {
-            for (int bd = 0; bd < nb; ++bd) T[bd] = medium_.extinction(seg.tet, bd) * r;  // depths
-          } else if (exact) {
-            exact_walks_.fetch_add(1, std::memory_order_relaxed);
-            const BandSpectrum t = transmittance_.along(ScenePoint{x, seg.tet, -1}, wi, r);
-            for (int bd = 0; bd < nb; ++bd) T[bd] = t[bd] > 0 ? -std::log(t[bd]) : 1e300;
-          } else {
-            for (int bd = 0; bd < nb; ++bd) T[bd] = (g0[bd] + f * (g1[bd] - g0[bd])) * r;
+      // Largest rate of optical depth along s (eye side beta, light side at most beta |dr/ds|).
+      double beta_max = 0;
+      for (int bd = 0; bd < nb; ++bd) beta_max = std::max(beta_max, medium_.extinction(seg.tet, bd));
+      // Integrates [sa, sb] (inside this segment): panels no wider than max_du in u and than an
+      // optical depth change of 0.5 (where the ray runs away from the node, u hardly moves while
+      // the transmittances still fall: the far part of a ray), each by Gauss-Legendre.
+      auto integrate = [&](double sa, double sb) {
+        const double ua = std::atan((sa - s_f) / h), ub = std::atan((sb - s_f) / h), dua = ub - ua;
+        if (!(dua > 0)) return;
+        const double dtau = 2.0 * beta_max * (sb - sa);
+        const int panels = std::max({1, int(std::ceil(dua / max_du)), int(std::ceil(dtau / 0.5))});
+        const bool one_point = dua < 0.125 * max_du && dtau < 0.05;
+        const int q = one_point ? 1 : int(rule_.x.size());
+        const double pw = dua / panels;
+        for (int p = 0; p < panels; ++p)
+          for (int k = 0; k < q; ++k) {
+            const double xk = one_point ? 0.0 : rule_.x[std::size_t(k)], wk = one_point ? 2.0 : rule_.w[std::size_t(k)];
+            const double u = ua + pw * (p + 0.5 * (1.0 + xk));
+            const double s = std::clamp(s_f + h * std::tan(u), sa, sb);
+            const glm::dvec3 x = o + s * d, v = c - x;
+            const double r = glm::length(v);
+            if (!(r > 0)) continue;
+            const glm::dvec3 wi = v / r;
+            if (!emitted(n, wi, value)) continue;
+            const double f = (s - seg.t0) * inv_len;
+            if (in_tet) {
+              for (int bd = 0; bd < nb; ++bd) T[bd] = medium_.extinction(seg.tet, bd) * r;  // depths
+            } else if (exact) {
+              exact_walks_.fetch_add(1, std::memory_order_relaxed);
+              const BandSpectrum t = transmittance_.along(ScenePoint{x, seg.tet, -1}, wi, r);
+              for (int bd = 0; bd < nb; ++bd) T[bd] = t[bd] > 0 ? -std::log(t[bd]) : 1e300;
+            } else {
+              for (int bd = 0; bd < nb; ++bd) T[bd] = (g0[bd] + f * (g1[bd] - g0[bd])) * r;
+            }
+            // ds = r^2 / h du: the source's 1/r^2 cancels, the weight is (pw / 2) w_k / h.
+            const double w = 0.5 * pw * wk / h;
+            const double mu = glm::dot(wi, d);
+            for (int bd = 0; bd < nb; ++bd) {
+              const double sig = medium_.sigma_s(seg.tet, bd);
+              if (!(sig > 0) || value[bd] == 0) continue;
+              const double depth = tau[i * nbs + std::size_t(bd)] + medium_.extinction(seg.tet, bd) * (s - seg.t0) + T[bd];
+              sum[bd] += std::exp(-depth) * sig * medium_.phase(bd).eval(mu) * value[bd] * w;
+            }
           }
-          // ds = r^2 / h du: the source's 1/r^2 cancels, the weight is (pw / 2) w_k / h.
-          const double w = 0.5 * pw * wk / h;
-          const double mu = glm::dot(wi, d);
-          for (int bd = 0; bd < nb; ++bd) {
-            const double sig = medium_.sigma_s(seg.tet, bd);
-            if (!(sig > 0) || value[bd] == 0) continue;
-            const double depth = tau[i * nbs + std::size_t(bd)] + medium_.extinction(seg.tet, bd) * (s - seg.t0) + T[bd];
-            sum[bd] += std::exp(-depth) * sig * medium_.phase(bd).eval(mu) * value[bd] * w;
-          }
-        }
+      };
+      if (!exact) {
+        integrate(s0, s1);
+        continue;
+      }
+      // Mixed visibility: a shadow edge may cross the segment. Visibility at both ends by exact
+      // walks; where they differ, 10 bisection steps put the edge within 1e-3 of the segment
+      // and each side is integrated on its own, so the edge is not smeared over a panel.
+      auto visible = [&](double s) {
+        const glm::dvec3 x = o + s * d, v = c - x;
+        const double r = glm::length(v);
+        exact_walks_.fetch_add(1, std::memory_order_relaxed);
+        return r > 0 && transmittance_.visible(ScenePoint{x, seg.tet, -1}, v / r, r);
+      };
+      const bool va = visible(s0), vb = visible(s1);
+      if (va == vb) {
+        integrate(s0, s1);
+        continue;
+      }
+      double lo = s0, hi = s1;
+      for (int it = 0; it < 10; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        (visible(mid) == va ? lo : hi) = mid;
+      }
+      integrate(s0, 0.5 * (lo + hi));
+      integrate(0.5 * (lo + hi), s1);
     }
   }
   return sum;

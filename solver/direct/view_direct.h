@@ -37,7 +37,7 @@ namespace vst::direct {
 
 struct ViewDirectSettings {
   double max_panel_angle = 0.1;  // rad, largest u-width of one Gauss-Legendre panel
-  int order = 2;                 // Gauss-Legendre points per panel
+  int order = 3;                 // Gauss-Legendre points per panel
 };
 
 class ViewDirect {

@@ -2,7 +2,7 @@
 # sources). Meshes come from the structured test generator, so no TetGen is needed.
 set(VST_DIRECT_TEST_SCENES ${CMAKE_CURRENT_LIST_DIR}/scenes.cpp ${PROJECT_SOURCE_DIR}/tests/mesh/field/structured_mesh.cpp)
 vst_test(direct_sampling_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/sampling_test.cpp LIBS vst_solver_direct LABELS unit)
-foreach(t medium_optics transmittance direct_light in_scatter scatter_path solution)
+foreach(t medium_optics transmittance direct_light in_scatter scatter_path solution view_direct)
   vst_test(direct_${t}_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/${t}_test.cpp ${VST_DIRECT_TEST_SCENES}
            LIBS vst_solver_direct LABELS unit)
 endforeach()
