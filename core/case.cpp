@@ -390,7 +390,7 @@ OutputSettings read_output(TableReader r, const fs::path& folder) {
 ProjectionSettings read_projection(TableReader r) {
   ProjectionSettings p;
   p.where = r.where();
-  p.direct = r.choice("direct", p.direct, {"deterministic", "montecarlo"});
+  p.direct = r.choice("direct", p.direct);
   p.aa_pattern = int(r.integer("aa_pattern", p.aa_pattern, 0, 1000000));
   p.area_nodes = int(r.integer("area_nodes", p.area_nodes, 1, 64));
   p.scatter_area_nodes = int(r.integer("scatter_area_nodes", p.scatter_area_nodes, 1, 64));

@@ -16,6 +16,8 @@ constexpr std::array<Spelling<BandMode>, 3> kBands{
 constexpr std::array<Spelling<DomScheme>, 2> kSchemes{{{DomScheme::Step, "step"}, {DomScheme::Exponential, "exponential"}}};
 constexpr std::array<Spelling<DomAcceleration>, 2> kAccelerations{
     {{DomAcceleration::Gmres, "gmres"}, {DomAcceleration::None, "none"}}};
+constexpr std::array<Spelling<DirectGather>, 2> kDirectGather{
+    {{DirectGather::Deterministic, "deterministic"}, {DirectGather::MonteCarlo, "montecarlo"}}};
 
 template <class E, std::size_t N>
 const char* name_in(const std::array<Spelling<E>, N>& table, E v) {
@@ -46,11 +48,14 @@ template <>
 std::span<const Spelling<DomScheme>> spellings<DomScheme>() { return kSchemes; }
 template <>
 std::span<const Spelling<DomAcceleration>> spellings<DomAcceleration>() { return kAccelerations; }
+template <>
+std::span<const Spelling<DirectGather>> spellings<DirectGather>() { return kDirectGather; }
 
 const char* to_string(SolverMethod m) { return name_in(kMethods, m); }
 const char* to_string(BandMode b) { return name_in(kBands, b); }
 const char* to_string(DomScheme s) { return name_in(kSchemes, s); }
 const char* to_string(DomAcceleration a) { return name_in(kAccelerations, a); }
+const char* to_string(DirectGather d) { return name_in(kDirectGather, d); }
 
 double QuadratureSpec::nominal_directions() const {
   switch (family) {

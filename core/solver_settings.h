@@ -19,6 +19,7 @@ enum class SolverMethod { Zone, Dom, MonteCarlo, None };  // "zone", "dom", "mon
 enum class BandMode { Rgb, Spectral, Grey };               // "rgb", "spectral", "grey"
 enum class DomScheme { Step, Exponential };                // "step", "exponential" (solver/dom/sweep.h)
 enum class DomAcceleration { Gmres, None };                // "gmres", "none" (plain source iteration)
+enum class DirectGather { Deterministic, MonteCarlo };       // [projection] direct: "deterministic", "montecarlo"
 
 // The case-file spellings of an enum, one table per enum (solver_settings.cpp): the reader
 // parses with it and to_string prints with it, so each spelling is written down once.
@@ -37,11 +38,14 @@ template <>
 std::span<const Spelling<DomScheme>> spellings<DomScheme>();
 template <>
 std::span<const Spelling<DomAcceleration>> spellings<DomAcceleration>();
+template <>
+std::span<const Spelling<DirectGather>> spellings<DirectGather>();
 
 const char* to_string(SolverMethod m);
 const char* to_string(BandMode b);
 const char* to_string(DomScheme s);
 const char* to_string(DomAcceleration a);
+const char* to_string(DirectGather d);
 
 // A DOM angular set by name (solver/dom/angular_set.h builds the directions and weights).
 // This is the one home of the naming rule:

@@ -221,7 +221,7 @@ ProjectionReport run_projection_stage(const Case& c, const mesh::MeshFile& file,
     scene.direct = engine ? &*engine : nullptr;
     // [projection] direct = "deterministic" (default): the light depth field once per frame,
     // then every view's direct light by quadrature on it (view_direct.h), no random numbers.
-    const bool deterministic = c.projection.direct == "deterministic" && engine && !reference;
+    const bool deterministic = c.projection.direct == DirectGather::Deterministic && engine && !reference;
     std::optional<direct::LightDepth> depth;
     std::optional<direct::ViewDirect> view_direct;
     if (deterministic) {
