@@ -3,5 +3,7 @@
 file(GLOB VST_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(vst_core STATIC ${VST_CORE_SOURCES})
 target_include_directories(vst_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(vst_core PUBLIC glm::glm PRIVATE vst_warnings tomlplusplus::tomlplusplus spdlog::spdlog fmt::fmt)
+# OpenMP is PUBLIC: core/parallel.h holds the exception-safe loops as templates whose omp
+# pragmas compile in each includer.
+target_link_libraries(vst_core PUBLIC glm::glm OpenMP::OpenMP_CXX PRIVATE vst_warnings tomlplusplus::tomlplusplus spdlog::spdlog fmt::fmt)
 add_library(vst::core ALIAS vst_core)

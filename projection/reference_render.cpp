@@ -10,6 +10,7 @@
 #include <omp.h>
 
 #include "core/error.h"
+#include "core/parallel.h"
 #include "projection/sampling.h"
 #include "solver/direct/sampling.h"
 
@@ -62,8 +63,7 @@ ReferenceImage render_reference(const CameraModel& camera, const montecarlo::Pat
   out.luminance_std_error.assign(std::size_t(W) * std::size_t(H), 0.0);
   ProgressStep step(progress, "reference camera " + camera.settings().name + ", " + options.frame_label, std::size_t(H));
   std::mutex m;
-  std::optional<int> failed_row;
-  std::exception_ptr error;
+  ExceptionCapture capture;  // the first failing row in row-major order, whatever the schedule
   montecarlo::PathStats total;
   int threads = 1;
   std::size_t rows_done = 0;
@@ -75,7 +75,7 @@ ReferenceImage render_reference(const CameraModel& camera, const montecarlo::Pat
     montecarlo::PathStats local;
 #pragma omp for schedule(dynamic, 1)
     for (int y = 0; y < H; ++y) {
-      try {
+      capture.run(y, [&] {
         for (int x = 0; x < W; ++x) {
           const std::uint32_t pattern = camera.pixel_pattern(x, y, options.frame_seed);
           montecarlo::SampleStats acc(nb, weights.data());
@@ -99,21 +99,15 @@ ReferenceImage render_reference(const CameraModel& camera, const montecarlo::Pat
           }
           out.luminance_std_error[std::size_t(y) * std::size_t(W) + std::size_t(x)] = e.weighted_std_error;
         }
-      } catch (...) {
         std::lock_guard<std::mutex> lock(m);
-        if (!failed_row || y < *failed_row) {
-          failed_row = y;
-          error = std::current_exception();
-        }
-      }
-      std::lock_guard<std::mutex> lock(m);
-      ++rows_done;
-      if (omp_get_thread_num() == 0) step.advance(rows_done);
+        ++rows_done;
+        if (omp_get_thread_num() == 0) step.advance(rows_done);
+      });
     }
     std::lock_guard<std::mutex> lock(m);
     total += local;
   }
-  if (error) std::rethrow_exception(error);
+  capture.rethrow();
   step.advance(std::size_t(H));
   out.stats = total;
   out.threads = threads;
@@ -135,17 +129,16 @@ ReferenceSensor measure_sensor_reference(const Sensor& sensor, const montecarlo:
   out.illuminance.assign(n, std::numeric_limits<double>::quiet_NaN());
   out.std_error.assign(n, std::numeric_limits<double>::quiet_NaN());
   std::mutex m;
-  std::optional<std::size_t> failed;
-  std::exception_ptr error;
+  ExceptionCapture capture;  // the first failing point, whatever the schedule
 #pragma omp parallel
   {
     montecarlo::PathStats local;
 #pragma omp for schedule(dynamic, 1)
     for (std::int64_t i = 0; i < std::int64_t(n); ++i) {
-      try {
+      capture.run(i, [&] {
         const glm::dvec3& x = out.grid.points[std::size_t(i)];
         const std::int32_t tet = tracer.walker().locate(x);
-        if (tet < 0) continue;  // inside an obstruction: no value (sensors.h)
+        if (tet < 0) return;  // inside an obstruction: no value (sensors.h)
         const direct::ScenePoint p{x, tet, -1};
         const std::uint64_t point_seed = direct::mix_seed(seed, std::uint64_t(i));
         montecarlo::SampleStats acc(nb, weights.data());
@@ -156,18 +149,12 @@ ReferenceSensor measure_sensor_reference(const Sensor& sensor, const montecarlo:
         const montecarlo::Estimate e = acc.estimate();
         out.illuminance[std::size_t(i)] = e.weighted_mean;
         out.std_error[std::size_t(i)] = e.weighted_std_error;
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(m);
-        if (!failed || std::size_t(i) < *failed) {
-          failed = std::size_t(i);
-          error = std::current_exception();
-        }
-      }
+      });
     }
     std::lock_guard<std::mutex> lock(m);
     out.paths += local;
   }
-  if (error) std::rethrow_exception(error);
+  capture.rethrow();
   out.stats = sensor_statistics(out.illuminance);
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;

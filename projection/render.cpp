@@ -4,12 +4,11 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <mutex>
-#include <optional>
 
 #include <omp.h>
 
 #include "core/error.h"
+#include "core/parallel.h"
 #include "projection/sampling.h"
 
 namespace vst::projection {
@@ -27,9 +26,7 @@ RenderResult render(const CameraModel& camera, const Gatherer& gatherer, std::in
 
   ProgressStep step(progress, "camera " + camera.settings().name + ", " + options.frame_label, static_cast<std::size_t>(H));
   std::atomic<std::size_t> rows_done{0};
-  std::mutex error_mutex;
-  std::optional<std::size_t> error_pixel;
-  std::exception_ptr error;
+  ExceptionCapture capture;  // the first failing row in row-major order, whatever the schedule
   std::uint64_t rays = 0, steps = 0, escaped = 0;
   int threads = 1;
 
@@ -39,7 +36,7 @@ RenderResult render(const CameraModel& camera, const Gatherer& gatherer, std::in
     threads = omp_get_num_threads();
 #pragma omp for schedule(dynamic, 1)
     for (int y = 0; y < H; ++y) {
-      try {
+      capture.run(y, [&] {
         for (int x = 0; x < W; ++x) {
           const std::size_t pix = static_cast<std::size_t>(y) * static_cast<std::size_t>(W) + static_cast<std::size_t>(x);
           const std::uint32_t pattern = camera.pixel_pattern(x, y, options.frame_seed);
@@ -71,20 +68,12 @@ RenderResult render(const CameraModel& camera, const Gatherer& gatherer, std::in
           }
           for (int b = 0; b < nb; ++b) value[b] /= spp;
         }
-      } catch (...) {
-        // Keep the first failing pixel in row-major order, whatever the thread schedule.
-        std::lock_guard<std::mutex> lock(error_mutex);
-        const std::size_t where = static_cast<std::size_t>(y);
-        if (!error_pixel || where < *error_pixel) {
-          error_pixel = where;
-          error = std::current_exception();
-        }
-      }
-      const std::size_t done = ++rows_done;
-      if (omp_get_thread_num() == 0) step.advance(done);
+        const std::size_t done = ++rows_done;
+        if (omp_get_thread_num() == 0) step.advance(done);
+      });
     }
   }
-  if (error) std::rethrow_exception(error);
+  capture.rethrow();
   step.advance(static_cast<std::size_t>(H));
   out.rays = rays;
   out.tet_steps = steps;

@@ -24,6 +24,7 @@
 #include <glm/geometric.hpp>
 
 #include "core/error.h"
+#include "core/parallel.h"
 
 namespace vst::mesh {
 namespace {
@@ -307,24 +308,22 @@ std::vector<std::vector<double>> map_field_to_tets(const TetMesh& mesh, const Gr
   std::vector<TetPieces> pieces(std::min(kBlock, num_tets));
   for (std::size_t start = 0; start < num_tets; start += kBlock) {
     const std::ptrdiff_t count = std::ptrdiff_t(std::min(kBlock, num_tets - start));
-#pragma omp parallel
-    {
-      TetSweeper sweeper(field);
-#pragma omp for schedule(dynamic, 64)
-      for (std::ptrdiff_t i = 0; i < count; ++i) {
-        const auto& t = mesh.tets[start + std::size_t(i)];
-        sweeper.sweep({mesh.points[std::size_t(t[0])], mesh.points[std::size_t(t[1])], mesh.points[std::size_t(t[2])],
-                       mesh.points[std::size_t(t[3])]}, pieces[std::size_t(i)]);
-        const TetPieces& p = pieces[std::size_t(i)];
-        for (std::size_t f = 0; f < num_frames; ++f) {
-          double integral = 0;
-          for (const auto& [cell, vol] : p.cells) integral += field.frames[f][cell] * vol;
-          // Divide by the determinant volume (what every later stage multiplies back by), so
-          // avg × |T| reproduces the overlap integral; a flat tet carries nothing.
-          averages[f][start + std::size_t(i)] = p.volume > 0 ? integral / p.volume : 0.0;
-        }
-      }
-    }
+    // One sweeper (clipping scratch) per thread; a throw (bad_alloc) reaches the caller.
+    parallel_for_scratch(
+        0, count, Schedule::dynamic(64), [&] { return TetSweeper(field); },
+        [&](TetSweeper& sweeper, std::int64_t i) {
+          const auto& t = mesh.tets[start + std::size_t(i)];
+          sweeper.sweep({mesh.points[std::size_t(t[0])], mesh.points[std::size_t(t[1])], mesh.points[std::size_t(t[2])],
+                         mesh.points[std::size_t(t[3])]}, pieces[std::size_t(i)]);
+          const TetPieces& p = pieces[std::size_t(i)];
+          for (std::size_t f = 0; f < num_frames; ++f) {
+            double integral = 0;
+            for (const auto& [cell, vol] : p.cells) integral += field.frames[f][cell] * vol;
+            // Divide by the determinant volume (what every later stage multiplies back by), so
+            // avg × |T| reproduces the overlap integral; a flat tet carries nothing.
+            averages[f][start + std::size_t(i)] = p.volume > 0 ? integral / p.volume : 0.0;
+          }
+        });
     for (std::ptrdiff_t i = 0; i < count; ++i) {
       const TetPieces& p = pieces[std::size_t(i)];
       const std::size_t t = start + std::size_t(i);

@@ -9,6 +9,7 @@
 #include <glm/geometric.hpp>
 
 #include "core/error.h"
+#include "core/parallel.h"
 #include "solver/direct/sampling.h"
 
 namespace vst::direct {
@@ -152,10 +153,9 @@ std::vector<BandSpectrum> DirectLight::irradiance(std::span<const ScenePoint> po
                                                   std::span<const glm::dvec3> normals, std::uint64_t seed) const {
   require(points.size() == normals.size(), "DirectLight::irradiance: one normal per point");
   std::vector<BandSpectrum> out(points.size());
-  const long n = long(points.size());
-#pragma omp parallel for schedule(dynamic, 16)
-  for (long i = 0; i < n; ++i) out[std::size_t(i)] = irradiance(points[std::size_t(i)], normals[std::size_t(i)],
-                                                                  mix_seed(seed, std::uint64_t(i)));
+  parallel_for(0, std::int64_t(points.size()), Schedule::dynamic(16), [&](std::int64_t i) {
+    out[std::size_t(i)] = irradiance(points[std::size_t(i)], normals[std::size_t(i)], mix_seed(seed, std::uint64_t(i)));
+  });
   return out;
 }
 

@@ -8,6 +8,7 @@
 #include <glm/geometric.hpp>
 
 #include "core/error.h"
+#include "core/parallel.h"
 #include "solver/direct/direct_light.h"
 #include "solver/direct/sampling.h"
 
@@ -18,8 +19,7 @@ PatchDirect DirectLight::patch_irradiance() const {
   const std::size_t nf = mesh_.boundary_faces.size();
   std::vector<double> face(nf * std::size_t(nb), 0.0), area(nf, 0.0);
   const int k = strata_side(settings_.patch_points), n = k * k;
-#pragma omp parallel for schedule(dynamic, 32)
-  for (long fl = 0; fl < long(nf); ++fl) {
+  parallel_for(0, std::int64_t(nf), Schedule::dynamic(32), [&](std::int64_t fl) {
     const std::size_t f = std::size_t(fl);
     const auto& tri = mesh_.boundary_faces[f];
     const glm::dvec3 p0 = mesh_.points[std::size_t(tri[0])], p1 = mesh_.points[std::size_t(tri[1])],
@@ -36,7 +36,7 @@ PatchDirect DirectLight::patch_irradiance() const {
     }
     area[f] = mesh_.boundary_face_area(f);
     for (int band = 0; band < nb; ++band) face[f * std::size_t(nb) + std::size_t(band)] = sum[band] / double(n) * area[f];
-  }
+  });
   // Serial reduction in face order: the same sums for any thread count.
   PatchDirect out{BandField(mesh_.patches.size(), nb)};
   std::vector<double> patch_area(mesh_.patches.size(), 0.0);
@@ -57,8 +57,7 @@ TetDirect DirectLight::tet_source() const {
   TetDirect out{BandField(nt, nb), BandField(nt, nb), BandField(nt, nb), std::vector<double>(nt * std::size_t(nb) * 3, 0.0)};
   const auto base_rule = tet_rule(settings_.tet_points), thick_rule = tet_rule(14);
   const std::size_t nl = lights_.size();
-#pragma omp parallel for schedule(dynamic, 16)
-  for (long tl = 0; tl < long(nt); ++tl) {
+  parallel_for(0, std::int64_t(nt), Schedule::dynamic(16), [&](std::int64_t tl) {
     const std::size_t t = std::size_t(tl);
     const auto& tv = mesh_.tets[t];
     glm::dvec3 p[4];
@@ -119,7 +118,7 @@ TetDirect DirectLight::tet_source() const {
       out.absorbed(t, b) = medium_.extinction(std::int32_t(t), b) * g[b] * volume;
       for (int a = 0; a < 3; ++a) out.flux[(t * std::size_t(nb) + std::size_t(b)) * 3 + std::size_t(a)] = q[a * nb + b];
     }
-  }
+  });
   return out;
 }
 

@@ -11,6 +11,7 @@
 #include <glm/geometric.hpp>
 
 #include "core/error.h"
+#include "core/parallel.h"
 #include "solver/dom/angular_set.h"
 #include "solver/dom/krylov.h"
 #include "solver/dom/phase_matrix.h"
@@ -41,8 +42,8 @@ struct Context {
       : problem(p), settings(s), geo(*p.mesh), q(make_angular_set(s.quadrature)) {
     const std::size_t M = q.size(), nbf = geo.num_boundary_faces();
     orders.resize(M);
-#pragma omp parallel for schedule(dynamic, 1)
-    for (std::size_t m = 0; m < M; ++m) orders[m] = sweep_order(geo, q.dir[m]);
+    parallel_for(0, std::int64_t(M), Schedule::dynamic(1),
+                 [&](std::int64_t m) { orders[std::size_t(m)] = sweep_order(geo, q.dir[std::size_t(m)]); });
     lag_offset.assign(M + 1, 0);
     for (std::size_t m = 0; m < M; ++m) lag_offset[m + 1] = lag_offset[m] + orders[m].lagged.size();
     // Discrete half-range moments per boundary face (wall emission renormalisation).
@@ -185,19 +186,26 @@ public:
       Eigen::Map<Eigen::MatrixXd> S(scat.data(), Eigen::Index(T), Eigen::Index(M));
       constexpr std::size_t kRows = 256;
       const std::size_t chunks = (T + kRows - 1) / kRows;
-#pragma omp parallel for schedule(static)
-      for (std::size_t ch = 0; ch < chunks; ++ch) {
+      // Eigen's product may allocate its blocking buffers (std::bad_alloc).
+      parallel_for(0, std::int64_t(chunks), Schedule::static_blocks(), [&](std::int64_t chi) {
+        const std::size_t ch = std::size_t(chi);
         const Eigen::Index r0 = Eigen::Index(ch * kRows), n = Eigen::Index(std::min(kRows, T - ch * kRows));
         S.middleRows(r0, n).noalias() = Psi.middleRows(r0, n) * PT;
-      }
+      });
     }
     // Step 2: sweep every direction.
     std::size_t updates = 0;
+    ExceptionCapture capture;  // per-thread buffers and sweeps may throw (bad_alloc, require)
 #pragma omp parallel reduction(+ : updates)
     {
-      std::vector<double> src(T), face(T), bin(nbf);
+      std::vector<double> src, face, bin;
+      capture.run([&] {
+        src.resize(T);
+        face.resize(T);
+        bin.resize(nbf);
+      });
 #pragma omp for schedule(dynamic, 1)
-      for (std::size_t m = 0; m < M; ++m) {
+      for (std::size_t m = 0; m < M; ++m) capture.run(std::int64_t(m), [&] {
         const glm::dvec3 s = c_.q.dir[m];
         for (std::size_t t = 0; t < T; ++t) {
           double v = 0;
@@ -219,12 +227,14 @@ public:
         updates += sweep_direction(c_.geo, c_.orders[m], c_.settings.scheme, s, src.data(), beta_.data(), bin.data(),
                                    x.data() + lag_off_ + c_.lag_offset[m], psi_.data() + m * T, face.data(),
                                    bout_.data() + m * nbf, y.data() + lag_off_ + c_.lag_offset[m]);
-      }
+      });
     }
+    capture.rethrow();
     updates_ += updates;
     ++sweeps_;
     // Step 3: reductions in a fixed order (independent of the thread count).
     if (scatters_ && isotropic_) {
+      // Bare pragma: arithmetic on preallocated arrays only, nothing in it can throw.
 #pragma omp parallel for schedule(static)
       for (std::size_t t = 0; t < T; ++t) {
         double G = 0;
@@ -234,6 +244,7 @@ public:
     } else if (scatters_) {
       std::copy(psi_.begin(), psi_.end(), y.begin());
     }
+    // Bare pragma: arithmetic on preallocated arrays only, nothing in it can throw.
 #pragma omp parallel for schedule(static)
     for (std::size_t b = 0; b < nbf; ++b) {
       double E = 0;
@@ -386,8 +397,8 @@ transport::TransportResult solve_dom(const transport::TransportProblem& p, const
       const auto& phase = p.medium->is_vacuum() ? iso : p.medium->phase(band);
       std::vector<double> chi(std::size_t(r.sh_order) + 1);
       for (int l = 0; l <= r.sh_order; ++l) chi[std::size_t(l)] = phase.legendre_moment(l);
-#pragma omp parallel for schedule(static)
-      for (std::size_t t = 0; t < T; ++t) {
+      parallel_for(0, std::int64_t(T), Schedule::static_blocks(), [&](std::int64_t ti) {  // L allocates
+        const std::size_t t = std::size_t(ti);
         double G = 0;
         glm::dvec3 q(0);
         std::vector<double> L(std::size_t(K), 0.0);
@@ -405,7 +416,7 @@ transport::TransportResult solve_dom(const transport::TransportProblem& p, const
           for (int mm = -l; mm <= l; ++mm, ++k)
             f.tet_source[i * std::size_t(K) + std::size_t(k)] = sig * chi[std::size_t(l)] * L[std::size_t(k)];
         f.tet_source[i * std::size_t(K)] += std::sqrt(kFourPi) * p.medium->emission(std::int32_t(t), band);
-      }
+      });
       const auto& E = sys.irradiance();
       for (std::size_t i = 0; i < np; ++i) f.patch_irradiance[i * std::size_t(nb) + std::size_t(band)] = 0;
       for (std::size_t b = 0; b < nbf; ++b) {

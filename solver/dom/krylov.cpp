@@ -9,6 +9,7 @@ double dot(const std::vector<double>& a, const std::vector<double>& b) {
   constexpr std::size_t kChunk = 8192;
   const std::size_t n = a.size(), nc = (n + kChunk - 1) / kChunk;
   std::vector<double> part(nc, 0.0);
+  // Bare pragma (not vst::parallel_for): arithmetic on preallocated arrays, nothing can throw.
 #pragma omp parallel for schedule(static)
   for (std::size_t c = 0; c < nc; ++c) {
     double s = 0;
@@ -25,6 +26,7 @@ double norm(const std::vector<double>& a) { return std::sqrt(dot(a, a)); }
 namespace {
 void axpy(double alpha, const std::vector<double>& x, std::vector<double>& y) {
   const std::size_t n = x.size();
+  // Bare pragma (not vst::parallel_for): arithmetic on preallocated arrays, nothing can throw.
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) y[i] += alpha * x[i];
 }

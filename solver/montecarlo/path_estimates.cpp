@@ -1,13 +1,12 @@
 // N-sample estimates of PathTracer (path_tracer.h): samples in fixed blocks, blocks in
 // parallel, merged in block order, so every result is the same for any thread count.
-#include <exception>
 #include <mutex>
-#include <optional>
 #include <sstream>
 
 #include <omp.h>
 
 #include "core/error.h"
+#include "core/parallel.h"
 #include "solver/montecarlo/path_tracer.h"
 
 namespace vst::montecarlo {
@@ -44,29 +43,18 @@ Estimate run(int bands, int samples, std::uint64_t seed, const One& one, PathSta
     for (int k = 0; k < blocks; ++k) acc[std::size_t(k)] = run_block(bands, k, samples, seed, one, stats, where);
   } else {
     std::mutex m;
-    std::optional<int> failed;
-    std::exception_ptr error;
+    ExceptionCapture capture;  // the first failing block in sample order, whatever the schedule
     PathStats total;
 #pragma omp parallel
     {
       PathStats local;
 #pragma omp for schedule(dynamic, 1)
-      for (int k = 0; k < blocks; ++k) {
-        try {
-          acc[std::size_t(k)] = run_block(bands, k, samples, seed, one, local, where);
-        } catch (...) {
-          // The first failing block in sample order, whatever the schedule.
-          std::lock_guard<std::mutex> lock(m);
-          if (!failed || k < *failed) {
-            failed = k;
-            error = std::current_exception();
-          }
-        }
-      }
+      for (int k = 0; k < blocks; ++k)
+        capture.run(k, [&] { acc[std::size_t(k)] = run_block(bands, k, samples, seed, one, local, where); });
       std::lock_guard<std::mutex> lock(m);
       total += local;
     }
-    if (error) std::rethrow_exception(error);
+    capture.rethrow();
     stats = total;
   }
   SampleStats sum(bands);
@@ -80,28 +68,18 @@ template <class Item>
 std::vector<Estimate> run_items(std::size_t items, const Item& item, PathStats* stats_out) {
   std::vector<Estimate> out(items);
   std::mutex m;
-  std::optional<std::size_t> failed;
-  std::exception_ptr error;
+  ExceptionCapture capture;  // the first failing item, whatever the schedule
   PathStats total;
 #pragma omp parallel
   {
     PathStats local;
 #pragma omp for schedule(dynamic, 1)
-    for (std::int64_t i = 0; i < std::int64_t(items); ++i) {
-      try {
-        out[std::size_t(i)] = item(std::size_t(i), local);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(m);
-        if (!failed || std::size_t(i) < *failed) {
-          failed = std::size_t(i);
-          error = std::current_exception();
-        }
-      }
-    }
+    for (std::int64_t i = 0; i < std::int64_t(items); ++i)
+      capture.run(i, [&] { out[std::size_t(i)] = item(std::size_t(i), local); });
     std::lock_guard<std::mutex> lock(m);
     total += local;
   }
-  if (error) std::rethrow_exception(error);
+  capture.rethrow();
   if (stats_out) *stats_out += total;
   return out;
 }

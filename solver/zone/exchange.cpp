@@ -13,6 +13,7 @@
 #include <glm/geometric.hpp>
 
 #include "core/error.h"
+#include "core/parallel.h"
 #include "solver/direct/sampling.h"
 
 namespace vst::zone {
@@ -215,11 +216,22 @@ ExchangeAreas direct_exchange_areas(const transport::TransportProblem& p, const 
   ProgressStep step(progress, "zone: direct exchange areas", N);
   std::atomic<std::size_t> done{0};
   std::atomic<std::uint64_t> lost{0};
-#pragma omp parallel
-  {
-    std::vector<double> row(N * std::size_t(C)), w(static_cast<std::size_t>(C)), T(static_cast<std::size_t>(C)), To(static_cast<std::size_t>(C));
-#pragma omp for schedule(dynamic, 1)
-    for (std::int64_t zi = 0; zi < std::int64_t(N); ++zi) {
+  // Per-thread scratch: one row of the exchange matrices and the per-class ray state.
+  struct Scratch {
+    std::vector<double> row, w, T, To;
+  };
+  parallel_for_scratch(
+      0, std::int64_t(N), Schedule::dynamic(1),
+      [&] {
+        const std::size_t nc = static_cast<std::size_t>(C);
+        return Scratch{std::vector<double>(N * nc), std::vector<double>(nc), std::vector<double>(nc),
+                       std::vector<double>(nc)};
+      },
+      [&](Scratch& scratch, std::int64_t zi) {
+      std::vector<double>& row = scratch.row;
+      std::vector<double>& w = scratch.w;
+      std::vector<double>& T = scratch.T;
+      std::vector<double>& To = scratch.To;
       const std::size_t z = std::size_t(zi);
       std::fill(row.begin(), row.end(), 0.0);
       std::uint64_t lost_here = 0;
@@ -242,8 +254,7 @@ ExchangeAreas direct_exchange_areas(const transport::TransportProblem& p, const 
       const std::size_t d = ++done;
 #pragma omp critical(vst_zone_progress)
       step.advance(d);
-    }
-  }
+    });
   ex.rays = std::uint64_t(N) * std::uint64_t(rs.rays_per_zone);
   ex.lost = lost;
   return ex;
@@ -263,8 +274,7 @@ TetGather gather_tets(const transport::TransportProblem& p, const GasZones& zone
   std::vector<std::vector<double>> acc(K);
   ProgressStep step(progress, "zone: per-tet gather", K);
   std::atomic<std::size_t> done{0};
-#pragma omp parallel for schedule(dynamic, 1)
-  for (std::int64_t ki = 0; ki < std::int64_t(K); ++ki) {
+  parallel_for(0, std::int64_t(K), Schedule::dynamic(1), [&](std::int64_t ki) {
     std::vector<double>& a = acc[std::size_t(ki)];
     a.assign(per_chunk, 0.0);
     std::vector<double> w(static_cast<std::size_t>(C)), T(static_cast<std::size_t>(C)), To(static_cast<std::size_t>(C)), wb(static_cast<std::size_t>(nb));
@@ -295,7 +305,7 @@ TetGather gather_tets(const transport::TransportProblem& p, const GasZones& zone
     const std::size_t d = ++done;
 #pragma omp critical(vst_zone_progress)
     step.advance(d);
-  }
+  });
   TetGather out;
   out.GV.assign(nt * std::size_t(nb), 0.0);
   out.qV.assign(nt * std::size_t(nb) * 3, 0.0);
