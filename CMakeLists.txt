@@ -18,6 +18,13 @@ option(VST_FUZZ "Build the libFuzzer targets (clang; tests/fuzz, .ci/fuzz)" OFF)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(VstDependencies)
 
+# Eigen parallelises its own products with OpenMP when _OPENMP is defined. In VST they run
+# inside our parallel loops (nested teams, oversubscription), and a product split by thread
+# count sums in an order that depends on it: results must not depend on the number of threads
+# (DESIGN.md, "Scaling out"). Our loops parallelise over fixed chunks instead; Eigen stays
+# serial in every translation unit.
+add_compile_definitions(EIGEN_DONT_PARALLELIZE)
+
 add_library(vst_warnings INTERFACE)
 target_compile_options(vst_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-unused-parameter)
 if(VST_WERROR)

@@ -6,8 +6,7 @@
 #include <numbers>
 #include <sstream>
 
-#define EIGEN_DONT_PARALLELIZE  // fixed-size row chunks below, so results do not depend on threads
-#include <Eigen/Dense>
+#include <Eigen/Dense>  // serial (EIGEN_DONT_PARALLELIZE, CMakeLists.txt): fixed-size row chunks below
 #include <glm/geometric.hpp>
 
 #include "core/error.h"
