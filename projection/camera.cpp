@@ -83,8 +83,8 @@ ViewRay CameraModel::pixel_ray(int x, int y, glm::dvec2 u) const {
 }
 
 std::uint32_t CameraModel::pixel_pattern(int x, int y, std::uint64_t frame_seed) const {
-  return static_cast<std::uint32_t>(seed_of(name_seed_, frame_seed, static_cast<std::uint64_t>(y),
-                                            static_cast<std::uint64_t>(x)));
+  return static_cast<std::uint32_t>(mix_seed(name_seed_, frame_seed, static_cast<std::uint64_t>(y),
+                                             static_cast<std::uint64_t>(x)));
 }
 
 double CameraModel::pixel_solid_angle(int x, int y) const {

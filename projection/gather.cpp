@@ -102,7 +102,7 @@ GatherSample Gatherer::trace(const glm::dvec3& origin, const glm::dvec3& dir, st
     // One estimator call per ray: scatter_samples stratified equiangular distances per light over
     // the whole ray (Kulla & Fajardo 2012), O(samples x lights) shadow rays instead of one per
     // tet per light; its expectation is the per-segment sum it replaces.
-    optics::BandSpectrum ls = scene_.direct->in_scatter_path(origin, dir, path, seed_of(seed, ~std::uint64_t{1}));
+    optics::BandSpectrum ls = scene_.direct->in_scatter_path(origin, dir, path, mix_seed(seed, ~std::uint64_t{1}));
     for (int b = 0; b < nb; ++b) out.radiance[b] += ls[b];
   }
   out.end = w.end;
@@ -124,7 +124,7 @@ GatherSample Gatherer::trace(const glm::dvec3& origin, const glm::dvec3& dir, st
     if (scene_.direct) {
       const glm::dvec3 n_in = -mesh.boundary_face_normal(static_cast<std::size_t>(face));
       direct::ScenePoint p{out.hit_point, last_tet, face};
-      optics::BandSpectrum E = scene_.direct->irradiance(p, n_in, seed_of(seed, ~std::uint64_t{0}));
+      optics::BandSpectrum E = scene_.direct->irradiance(p, n_in, mix_seed(seed, ~std::uint64_t{0}));
       for (int b = 0; b < nb; ++b) L[b] += s.reflectance[b] / std::numbers::pi * E[b];
     }
     if (frame) indirect_.add_radiance(face, out.hit_point, &L[0]);

@@ -311,7 +311,7 @@ ProjectionReport run_projection_stage(const Case& c, const mesh::MeshFile& file,
 
     if (do_sensors)
       for (const Sensor& s : c.sensors) {
-        SensorResult r = measure_sensor(s, walker, engine ? &*engine : nullptr, bands, seed_of(name_hash(s.name), f.index));
+        SensorResult r = measure_sensor(s, walker, engine ? &*engine : nullptr, bands, mix_seed(name_hash(s.name), f.index));
         const std::string base = s.name + frame_tag(f.index);
         write_text_atomically(staging.path(fs::path("sensors") / (base + ".csv")), sensor_csv(s, r, bands, label));
         // About 400 px wide and at least 120 px high (the scale bar's height), whole pixels per cell.

@@ -12,7 +12,6 @@
 #include "core/error.h"
 #include "core/parallel.h"
 #include "projection/sampling.h"
-#include "solver/direct/sampling.h"
 
 namespace vst::projection {
 
@@ -81,10 +80,10 @@ ReferenceImage render_reference(const CameraModel& camera, const montecarlo::Pat
           montecarlo::SampleStats acc(nb, weights.data());
           for (int s = 0; s < spp; ++s) {
             // Independent uniform position per path (exact standard errors), its own stream.
-            Rng pos(seed_of(pattern, std::uint64_t(s), 0x7265f00d));
+            Rng pos(mix_seed(pattern, std::uint64_t(s), 0x7265f00d));
             const ViewRay ray = camera.pixel_ray(x, y, pos.uniform2());
             const optics::BandSpectrum L =
-                tracer.sample_radiance(ray.origin, ray.dir, camera_tet, seed_of(pattern, std::uint64_t(s), 0x70a7), local);
+                tracer.sample_radiance(ray.origin, ray.dir, camera_tet, mix_seed(pattern, std::uint64_t(s), 0x70a7), local);
             acc.add(L, [&] {
               return "camera '" + camera.settings().name + "', pixel (" + std::to_string(x) + ", " + std::to_string(y) +
                      "), " + options.frame_label + ", path " + std::to_string(s);
@@ -140,10 +139,10 @@ ReferenceSensor measure_sensor_reference(const Sensor& sensor, const montecarlo:
         const std::int32_t tet = tracer.walker().locate(x);
         if (tet < 0) return;  // inside an obstruction: no value (sensors.h)
         const direct::ScenePoint p{x, tet, -1};
-        const std::uint64_t point_seed = direct::mix_seed(seed, std::uint64_t(i));
+        const std::uint64_t point_seed = mix_seed(seed, std::uint64_t(i));
         montecarlo::SampleStats acc(nb, weights.data());
         for (int s = 0; s < samples; ++s)
-          acc.add(tracer.sample_irradiance(p, out.grid.normal, direct::mix_seed(point_seed, std::uint64_t(s)), local), [&] {
+          acc.add(tracer.sample_irradiance(p, out.grid.normal, mix_seed(point_seed, std::uint64_t(s)), local), [&] {
             return "sensor '" + sensor.name + "', point " + std::to_string(i) + ", path " + std::to_string(s);
           });
         const montecarlo::Estimate e = acc.estimate();

@@ -9,23 +9,6 @@
 #include "core/error.h"
 
 namespace vst::direct {
-namespace {
-
-std::uint64_t finalise(std::uint64_t z) {
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
-
-}  // namespace
-
-std::uint64_t mix_seed(std::uint64_t a, std::uint64_t b) {
-  return finalise(finalise(a ^ 0x9E3779B97F4A7C15ull) + 0x632BE59BD9B4E019ull * (b + 1));
-}
-
-std::uint64_t Rng::bits() { return finalise(state_ += 0x9E3779B97F4A7C15ull); }
-
-double Rng::uniform() { return double(bits() >> 11) * 0x1p-53; }
 
 int strata_side(int n) {
   int k = std::max(1, int(std::ceil(std::sqrt(double(std::max(n, 1))))));

@@ -1,11 +1,10 @@
 #pragma once
-// Deterministic sampling tools of the direct-light engine: counter-based seeds (results never
-// depend on thread count or scheduling), stratified patterns, and the geometric samplers.
+// Deterministic sampling tools of the direct-light engine: stratified patterns and the
+// geometric samplers, on the counter-based seeds and the Rng of core/random.h (results never
+// depend on thread count or scheduling).
 //
 // | tool                      | domain / result                               | pdf                          |
 // |---------------------------|-----------------------------------------------|------------------------------|
-// | mix_seed(a, b)            | 64-bit hash of two words (splitmix64 finaliser)| -                           |
-// | Rng                       | splitmix64 stream, uniform() in [0, 1)        | -                            |
 // | stratified_2d(i, n, rng)  | cell i of a k x k grid, k = ceil(sqrt n),     | uniform on [0,1)^2           |
 // |                           | jittered (cells beyond n are not used)        |                              |
 // | square_to_triangle(u)     | barycentrics (b0, b1) of a uniform point       | 1 / area                     |
@@ -22,20 +21,9 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include "core/random.h"
+
 namespace vst::direct {
-
-std::uint64_t mix_seed(std::uint64_t a, std::uint64_t b);
-
-class Rng {
-public:
-  explicit Rng(std::uint64_t seed) : state_(seed) {}
-  std::uint64_t bits();
-  double uniform();  // [0, 1)
-  glm::dvec2 uniform2() { double a = uniform(); return {a, uniform()}; }
-
-private:
-  std::uint64_t state_;
-};
 
 // Jittered point in cell i (0 <= i < k*k) of the k x k grid over the unit square.
 glm::dvec2 stratified_2d(int i, int k, Rng& rng);

@@ -11,7 +11,7 @@
 
 namespace vst::montecarlo {
 
-void PathTracer::next_event(const Vertex& v, const State& st, bool skip_points, direct::Rng& rng, BandSpectrum& L,
+void PathTracer::next_event(const Vertex& v, const State& st, bool skip_points, Rng& rng, BandSpectrum& L,
                             PathStats& stats) const {
   std::array<double, optics::kMaxBands> f{}, pdf{};
   const double ru_mean = band_mean(st.ru);
@@ -45,7 +45,7 @@ void PathTracer::next_event(const Vertex& v, const State& st, bool skip_points, 
 }
 
 void PathTracer::ray_event(const State& st, const glm::dvec3& o, const glm::dvec3& d,
-                           const std::vector<direct::PathSegment>& segments, direct::Rng& rng, BandSpectrum& L,
+                           const std::vector<direct::PathSegment>& segments, Rng& rng, BandSpectrum& L,
                            PathStats& stats) const {
   if (segments.empty()) return;
   const double a = segments.front().t0, b = segments.back().t1;

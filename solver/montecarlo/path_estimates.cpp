@@ -25,7 +25,7 @@ SampleStats run_block(int bands, int block, int samples, std::uint64_t seed, con
   SampleStats acc(bands);
   const int end = std::min(samples, (block + 1) * kBlockSamples);
   for (int i = block * kBlockSamples; i < end; ++i) {
-    const BandSpectrum v = one(direct::mix_seed(seed, std::uint64_t(i)), stats);
+    const BandSpectrum v = one(mix_seed(seed, std::uint64_t(i)), stats);
     acc.add(v, [&] { return where() + ", sample " + std::to_string(i); });
   }
   return acc;
@@ -127,7 +127,7 @@ std::vector<Estimate> PathTracer::all_patch_irradiance(int samples, std::uint64_
         if (patch_faces_[p].empty()) return Estimate{BandSpectrum(bands_), BandSpectrum(bands_), 0, 0, 0};
         auto one = [&](std::uint64_t s, PathStats& ps) { return sample_patch_irradiance(std::int32_t(p), s, ps); };
         PathStats local;
-        Estimate e = run(bands_, samples, direct::mix_seed(seed, p), one, &local,
+        Estimate e = run(bands_, samples, mix_seed(seed, p), one, &local,
                          [&] { return "Monte Carlo irradiance of patch " + std::to_string(p); }, false);
         st += local;
         return e;
@@ -141,7 +141,7 @@ std::vector<Estimate> PathTracer::all_tet_fluence(int samples, std::uint64_t see
       [&](std::size_t t, PathStats& st) {
         auto one = [&](std::uint64_t s, PathStats& ps) { return sample_tet_fluence(std::int32_t(t), s, ps); };
         PathStats local;
-        Estimate e = run(bands_, samples, direct::mix_seed(seed, t), one, &local,
+        Estimate e = run(bands_, samples, mix_seed(seed, t), one, &local,
                          [&] { return "Monte Carlo fluence of tet " + std::to_string(t); }, false);
         st += local;
         return e;

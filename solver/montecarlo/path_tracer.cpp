@@ -150,7 +150,7 @@ bool PathTracer::eval(const Vertex& v, const glm::dvec3& wi, double* f, double* 
   return false;
 }
 
-glm::dvec3 PathTracer::sample_dir(const Vertex& v, int hero, direct::Rng& rng) const {
+glm::dvec3 PathTracer::sample_dir(const Vertex& v, int hero, Rng& rng) const {
   const glm::dvec2 u = rng.uniform2();
   switch (v.kind) {
     case Vertex::Kind::Medium: return medium_.phase(hero).sample_direction(v.w, u.x, u.y);
@@ -184,7 +184,7 @@ void PathTracer::add_wall_emission(const State& st, std::int32_t face, const glm
   for (int b = 0; b < bands_; ++b) L[b] += st.beta[b] * e[std::size_t(b)] / ru_mean;
 }
 
-void PathTracer::trace(State& st, Vertex v, glm::dvec3 d, direct::Rng& rng, BandSpectrum& L, PathStats& stats) const {
+void PathTracer::trace(State& st, Vertex v, glm::dvec3 d, Rng& rng, BandSpectrum& L, PathStats& stats) const {
   std::array<double, optics::kMaxBands> f{}, pdf{};
   const int h = st.hero;
   std::vector<direct::PathSegment> segments;
@@ -270,7 +270,7 @@ void PathTracer::trace(State& st, Vertex v, glm::dvec3 d, direct::Rng& rng, Band
   }
 }
 
-PathTracer::State PathTracer::start_state(direct::Rng& rng) const {
+PathTracer::State PathTracer::start_state(Rng& rng) const {
   State st;
   st.hero = std::min(bands_ - 1, int(rng.uniform() * bands_));
   st.beta = BandSpectrum(bands_, 1.0);
@@ -280,7 +280,7 @@ PathTracer::State PathTracer::start_state(direct::Rng& rng) const {
 
 BandSpectrum PathTracer::sample_radiance(const glm::dvec3& origin, const glm::dvec3& dir, std::int32_t start_tet,
                                          std::uint64_t seed, PathStats& stats) const {
-  direct::Rng rng(seed);
+  Rng rng(seed);
   State st = start_state(rng);
   st.prev_x = origin;
   BandSpectrum L(bands_);
@@ -292,7 +292,7 @@ BandSpectrum PathTracer::sample_radiance(const glm::dvec3& origin, const glm::dv
 }
 
 BandSpectrum PathTracer::sample_from(const Vertex& v0, std::uint64_t seed, PathStats& stats) const {
-  direct::Rng rng(seed);
+  Rng rng(seed);
   State st = start_state(rng);
   st.prev_x = v0.x;
   BandSpectrum L(bands_);
@@ -339,7 +339,7 @@ BandSpectrum PathTracer::sample_patch_irradiance(std::int32_t patch, std::uint64
   require(patch >= 0 && std::size_t(patch) < patch_faces_.size() && !patch_faces_[std::size_t(patch)].empty(),
           "PathTracer: patch without boundary faces");
   // Uniform in area: a face by its area, a point uniform in it; its own stream (seed ^ ~0).
-  direct::Rng rng(direct::mix_seed(seed, ~std::uint64_t{0}));
+  Rng rng(mix_seed(seed, ~std::uint64_t{0}));
   const auto& cdf = patch_cdf_[std::size_t(patch)];
   const std::size_t i = std::size_t(std::upper_bound(cdf.begin(), cdf.end(), rng.uniform()) - cdf.begin());
   const std::int32_t face = patch_faces_[std::size_t(patch)][std::min(i, cdf.size() - 1)];
@@ -354,7 +354,7 @@ BandSpectrum PathTracer::sample_patch_irradiance(std::int32_t patch, std::uint64
 BandSpectrum PathTracer::sample_tet_fluence(std::int32_t tet, std::uint64_t seed, PathStats& stats) const {
   require(tet >= 0 && std::size_t(tet) < mesh_.num_tets(), "PathTracer: tet index out of range");
   // Uniform in the tet: barycentrics from the spacings of three sorted uniforms (Dirichlet(1,1,1,1)).
-  direct::Rng rng(direct::mix_seed(seed, ~std::uint64_t{0}));
+  Rng rng(mix_seed(seed, ~std::uint64_t{0}));
   std::array<double, 3> u{rng.uniform(), rng.uniform(), rng.uniform()};
   std::sort(u.begin(), u.end());
   const std::array<double, 4> w{u[0], u[1] - u[0], u[2] - u[1], 1.0 - u[2]};

@@ -132,23 +132,23 @@ public:
   struct State;
 
 private:
-  void trace(State& st, Vertex v, glm::dvec3 d, direct::Rng& rng, BandSpectrum& L, PathStats& stats) const;
+  void trace(State& st, Vertex v, glm::dvec3 d, Rng& rng, BandSpectrum& L, PathStats& stats) const;
   // skip_points: point-like lights are left to ray_event (medium vertices).
-  void next_event(const Vertex& v, const State& st, bool skip_points, direct::Rng& rng, BandSpectrum& L,
+  void next_event(const Vertex& v, const State& st, bool skip_points, Rng& rng, BandSpectrum& L,
                   PathStats& stats) const;
   // In-scatter of point-like lights along the ray from o (walked segments up to t_end).
   void ray_event(const State& st, const glm::dvec3& o, const glm::dvec3& d,
-                 const std::vector<direct::PathSegment>& segments, direct::Rng& rng, BandSpectrum& L,
+                 const std::vector<direct::PathSegment>& segments, Rng& rng, BandSpectrum& L,
                  PathStats& stats) const;
   // f_b(wi) and pdf_k(wi) of the vertex; false where both vanish.
   bool eval(const Vertex& v, const glm::dvec3& wi, double* f, double* pdf) const;
-  glm::dvec3 sample_dir(const Vertex& v, int hero, direct::Rng& rng) const;
+  glm::dvec3 sample_dir(const Vertex& v, int hero, Rng& rng) const;
   // From a start vertex (fluence / irradiance points): NEE there, then one sampled direction.
   BandSpectrum sample_from(const Vertex& v0, std::uint64_t seed, PathStats& stats) const;
   void add_wall_emission(const State& st, std::int32_t face, const glm::dvec3& x, const glm::dvec3& d,
                          BandSpectrum& L) const;
   direct::ScenePoint located(const direct::ScenePoint& x) const;
-  State start_state(direct::Rng& rng) const;
+  State start_state(Rng& rng) const;
 
   const mesh::TetWalker& walker_;
   const mesh::TetMesh& mesh_;

@@ -93,7 +93,7 @@ public:
   // Ray r of zone z (z < np: patch z; else gas zone z - np): its start and per-class share w.
   void start(std::size_t z, int r, RayStart& ray, double* w) const {
     double u[5];
-    direct::Rng rng(direct::mix_seed(direct::mix_seed(rs_.seed, 0x7a6f6e65ULL), z));
+    Rng rng(mix_seed(rs_.seed, 0x7a6f6e65ULL, z));
     for (int d = 0; d < 5; ++d) {
       u[d] = radical_inverse(kPrimes[d], std::uint64_t(r) + 1) + rng.uniform();
       u[d] -= std::floor(u[d]);

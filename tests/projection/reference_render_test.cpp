@@ -86,7 +86,7 @@ std::pair<double, double> gather_estimate(const Gatherer& g, const glm::dvec3& o
                                           int n) {
   double s = 0, s2 = 0;
   for (int i = 0; i < n; ++i) {
-    const double v = g.trace(o, d, tet, seed_of(4242, std::uint64_t(i))).radiance[1];
+    const double v = g.trace(o, d, tet, mix_seed(4242, std::uint64_t(i))).radiance[1];
     s += v;
     s2 += v * v;
   }

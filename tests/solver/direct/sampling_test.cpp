@@ -3,7 +3,6 @@
 
 #include <cmath>
 #include <numbers>
-#include <set>
 #include <vector>
 
 #include <glm/geometric.hpp>
@@ -80,12 +79,4 @@ TEST(Equiangular, PhaseWeightedPdfNormalisedAndInverse) {
     for (int i = 0; i < n; ++i) cdf += e.pdf(a + (i + 0.5) * (s - a) / n) * (s - a) / n;
     EXPECT_NEAR(cdf, u, 1e-4);
   }
-}
-
-TEST(Seeds, MixSeedSeparatesNeighbours) {
-  std::set<std::uint64_t> seen;
-  for (std::uint64_t a = 0; a < 100; ++a)
-    for (std::uint64_t b = 0; b < 100; ++b) seen.insert(mix_seed(a, b));
-  EXPECT_EQ(seen.size(), 10000u);
-  EXPECT_EQ(mix_seed(5, 6), mix_seed(5, 6));
 }
