@@ -2,7 +2,7 @@
 // Runs a computation that may abort the process (a third-party library's assert() or a
 // segfault) in a forked child process, so that the failure becomes a vst::Error instead of
 // killing vst. Used for TetGen: the Debian libtet 1.5.0 is built with its internal
-// assertions on, and it aborts on some near-degenerate surfaces (see tetrahedralise.cpp).
+// assertions on, and it aborts on some near-degenerate surfaces (see tetgen_run.cpp).
 #include <functional>
 #include <string>
 #include <vector>
