@@ -1,13 +1,14 @@
+// run_projection_stage() as its steps: check the request, build what every frame shares, then
+// per frame render each camera (images, sign verdicts) and measure each sensor, and at the end
+// write the run's summary files and move everything into place together (see the header).
+// The metrics.json records are built in projection_metrics.cpp.
 #include "projection/projection_stage.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <limits>
 #include <unistd.h>
-
-#include <omp.h>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -16,6 +17,7 @@
 #include "projection/gather.h"
 #include "projection/image.h"
 #include "projection/json.h"
+#include "projection/projection_metrics.h"
 #include "projection/render.h"
 #if VST_HAVE_MONTECARLO
 #include "projection/reference_render.h"
@@ -70,11 +72,6 @@ private:
   std::vector<fs::path> rel_;
 };
 
-struct FrameRef {
-  std::size_t index = 0;
-  double time = 0;  // s
-};
-
 std::string frame_tag(std::size_t i) {
   char buf[16];
   std::snprintf(buf, sizeof buf, "_f%04zu", i);
@@ -98,48 +95,286 @@ std::vector<FrameRef> select_frames(const mesh::MeshFile& file, const std::optio
   return {*best};
 }
 
-Json luminance_stats(const std::vector<double>& y) {
-  double lo = std::numeric_limits<double>::infinity(), hi = 0, sum = 0;
-  for (double v : y) {
-    lo = std::min(lo, v);
-    hi = std::max(hi, v);
-    sum += v;
-  }
-  return Json::object().set("mean", y.empty() ? 0.0 : sum / static_cast<double>(y.size())).set("min", lo).set("max", hi);
+// Step 1: what the user asked for. Everything the user can get wrong is checked here, before
+// any work (a bad camera name or sensor must not cost a walker and a frame's optics first).
+struct Request {
+  std::vector<CameraModel> cameras;
+  bool sensors = false;  // measure the case's sensors (not when a single camera was asked for)
+  std::vector<FrameRef> frames;
+};
+
+Request check_request(const Case& c, const mesh::MeshFile& file, const solver::Solution* solution,
+                      const ProjectionOptions& options, const std::optional<std::string>& camera_filter,
+                      const std::optional<double>& frame_filter) {
+  Request r;
+  for (const Camera& cam : c.cameras)
+    if (!camera_filter || cam.name == *camera_filter) r.cameras.emplace_back(cam);
+  if (camera_filter && r.cameras.empty())
+    throw Error(ErrorCategory::Usage, "the case has no camera named '" + *camera_filter + "'");
+  r.sensors = options.sensors && !camera_filter;
+  if (r.sensors)
+    for (const Sensor& s : c.sensors) sensor_points(s);
+  r.frames = select_frames(file, frame_filter);
+  if (solution && !solution->empty()) solution->validate();
+  return r;
 }
 
-Json vec3(const glm::dvec3& v) { return Json(Json::Array{v.x, v.y, v.z}); }
+// Step 2: what every frame shares: the walker, surface shading and lights, the tet of each
+// camera, the signs whose footprints the renderer tracks; what the run leaves out goes to
+// `notes`. Built in place and never moved: the frames' gather scenes point into it.
+struct SharedScene {
+  SharedScene(const Case& c, const mesh::MeshFile& file, const solver::Solution* solution, const optics::BandSet& bands,
+              const Request& request, std::vector<std::string>& notes)
+      : walker(file.mesh), surfaces(c, file, bands), lights(direct::SceneLights::from_case(c, bands, file.mesh)) {
+    for (const std::string& s : lights.left_out()) notes.push_back("light left out: " + s);
+    for (const CameraModel& cam : request.cameras) {
+      std::int32_t t = walker.locate(cam.settings().position);
+      if (t < 0) {
+        SourceLocation w = cam.settings().where;
+        w.key = "camera.position";
+        throw Error(ErrorCategory::CaseFile, "camera '" + cam.settings().name + "' is not inside the fluid domain", w);
+      }
+      camera_tets.push_back(t);
+    }
+    const bool photometric = bands.photometric();
+    if (photometric) signs = find_signs(c, surfaces, file.mesh);
+    if (!photometric) notes.push_back("sign verdicts left out: grey (thermal) band set has no photometry");
+    reference = c.solver.method == "montecarlo";
+#if !VST_HAVE_MONTECARLO
+    if (reference)
+      throw Error(ErrorCategory::NotImplemented, "this VST build has no Monte Carlo path tracer", c.solver.where);
+#endif
+    if (reference) {
+      notes.push_back("Monte Carlo reference: images from the path tracer (all light paths), with their "
+                      "standard error in *_stderr.exr; sign verdicts left out (the reference renderer tracks "
+                      "no sign footprints); sensors hold direct light only");
+    } else if (!solution || solution->empty()) {
+      notes.push_back("no solution: images hold direct light only");
+    }
+    if (!request.sensors && !c.sensors.empty()) notes.push_back("sensors left out: a single camera was asked for");
+    for (const SignInfo& s : signs) tracked.push_back(s.region);
+  }
+  SharedScene(const SharedScene&) = delete;
+  SharedScene& operator=(const SharedScene&) = delete;
 
-Json sign_json(const SignVerdict& v, const FrameRef& f) {
-  Json jin = Json::object()
-                 .set("K_mean_per_m", v.jin.k_mean)
-                 .set("C", v.jin.c)
-                 .set("S_m", v.jin.s)
-                 .set("distance_m", v.jin.distance)
-                 .set("within_S", v.jin.within)
-                 .set("line_of_sight_clear", v.jin.line_of_sight_clear)
-                 .set("K_local_per_m", v.jin.k_local)
-                 .set("fds_visibility_m", v.jin.s_fds);
-  return Json::object()
-      .set("sign", v.sign)
-      .set("camera", v.camera)
-      .set("frame", static_cast<std::uint64_t>(f.index))
-      .set("time_s", f.time)
-      .set("in_view", v.in_view)
-      .set("face_pixels", static_cast<std::uint64_t>(v.face_pixels))
-      .set("footprint_pixels", static_cast<std::uint64_t>(v.footprint_pixels))
-      .set("surround_pixels", static_cast<std::uint64_t>(v.surround_pixels))
-      .set("ring_width_px", v.ring_width)
-      .set("L_face", v.l_face)
-      .set("L_safety", v.l_safety)
-      .set("L_contrast", v.l_contrast)
-      .set("L_surround", v.l_surround)
-      .set("contrast", v.contrast)
-      .set("internal_contrast", v.internal_contrast)
-      .set("luminance_ratio", v.ratio)
-      .set("visible", v.visible)
-      .set("legible", v.legible)
-      .set("jin", jin);
+  mesh::TetWalker walker;
+  const SurfaceShading surfaces;
+  const direct::SceneLights lights;
+  std::vector<std::int32_t> camera_tets;  // per requested camera
+  std::vector<SignInfo> signs;            // photometric band sets only
+  std::vector<int> tracked;               // the signs' regions, for the renderer's coverage
+  bool reference = false;                 // [solver] method = "montecarlo": path-traced images
+};
+
+// What the steps read: the inputs, the checked request and the shared scene.
+struct Context {
+  const Case& c;
+  const mesh::MeshFile& file;
+  const solver::Solution* solution;
+  ProgressSink* progress;
+  const optics::BandSet& bands;
+  const SignCriteria& criteria;
+  const direct::DirectSettings& direct;  // [solver] seed in place
+  const Request& request;
+  const SharedScene& scene;
+};
+
+// What the steps write: staged files, metrics records, the sign history, GIF frames, totals.
+struct Outputs {
+  Outputs(const fs::path& out_dir, std::size_t cameras, ProjectionReport& report_)
+      : staging(out_dir), animation(cameras), report(report_) {}
+  Staging staging;
+  MetricsRecords records;
+  std::vector<SignHistoryRow> history;
+  std::vector<std::vector<Raster>> animation;  // [output] gif: per camera, per frame
+  ProjectionReport& report;
+};
+
+// Step 3a: one medium frame's optics, direct light and gatherer (and the path tracer for the
+// Monte Carlo reference). Built in place and never moved: the gatherer and tracer point into it.
+struct FrameScene {
+  FrameScene(const Context& ctx, const FrameRef& f)
+      : frame(f), label(frame_label(f)),
+        medium(direct::MediumOptics::from_mesh_file(ctx.file, f.index, ctx.c.medium, ctx.bands)) {
+    if (!ctx.scene.lights.empty()) engine.emplace(ctx.scene.walker, medium, ctx.scene.lights, ctx.direct);
+    GatherScene scene;
+    scene.walker = &ctx.scene.walker;
+    scene.medium = &medium;
+    scene.surfaces = &ctx.scene.surfaces;
+    scene.direct = engine ? &*engine : nullptr;
+    if (ctx.solution && !ctx.solution->empty()) {
+      scene.solution = ctx.solution;
+      scene.solution_frame = ctx.solution->frame_for_time(f.time);
+    }
+    gatherer.emplace(scene);
+#if VST_HAVE_MONTECARLO
+    // Every image is then the unbiased path tracer's reference (reference_render.h), with its
+    // standard error; no object-space solution is used.
+    if (ctx.scene.reference)
+      tracer.emplace(ctx.scene.walker, medium, ctx.scene.lights,
+                     reference_surfaces(ctx.scene.surfaces, ctx.file.mesh, ctx.scene.lights));
+#endif
+  }
+  FrameScene(const FrameScene&) = delete;
+  FrameScene& operator=(const FrameScene&) = delete;
+
+  const FrameRef frame;
+  const std::string label;
+  const direct::MediumOptics medium;
+  std::optional<direct::DirectLight> engine;  // none without light sources
+  std::optional<Gatherer> gatherer;
+#if VST_HAVE_MONTECARLO
+  std::optional<montecarlo::PathTracer> tracer;  // [solver] method = "montecarlo" only
+#endif
+};
+
+// Step 3b: one camera's image of the frame: the path tracer's reference with its standard
+// error where the case asks for Monte Carlo, else the gatherer's render.
+struct CameraImage {
+  RenderResult render;
+  std::optional<BandImage> std_error;
+};
+
+CameraImage render_camera(const Context& ctx, const FrameScene& fs, std::size_t ci) {
+  const CameraModel& cam = ctx.request.cameras[ci];
+  CameraImage out;
+#if VST_HAVE_MONTECARLO
+  if (fs.tracer) {
+    ReferenceImage ref =
+        render_reference(cam, *fs.tracer, ctx.bands, ctx.scene.camera_tets[ci], {fs.frame.index, fs.label}, ctx.progress);
+    out.render.image = std::move(ref.image);
+    out.render.rays = ref.stats.paths;
+    out.render.tet_steps = ref.stats.tet_steps;
+    out.render.seconds = ref.seconds;
+    out.render.threads = ref.threads;
+    out.std_error = std::move(ref.std_error);
+    return out;
+  }
+#endif
+  RenderOptions ro;
+  ro.frame_seed = fs.frame.index;
+  ro.frame_label = fs.label;
+  ro.tracked_regions = ctx.scene.tracked;
+  out.render = render(cam, *fs.gatherer, ctx.scene.camera_tets[ci], ro, ctx.progress);
+  return out;
+}
+
+// Step 3c: the image files of one camera and frame that [output] asks for, staged (the GIF's
+// frame kept for the end); returns their names for metrics.json.
+Json write_images(const Context& ctx, const FrameRef& f, std::size_t ci, const CameraImage& img,
+                  const std::vector<double>& y, const LogScale& scale, Outputs& out) {
+  const CameraModel& cam = ctx.request.cameras[ci];
+  const OutputSettings& o = ctx.c.output;
+  const std::string base = cam.settings().name + frame_tag(f.index);
+  Json files = Json::object();
+  if (o.exr) {
+    ExrMetadata meta{cam.settings().name, f.time, cam.samples_per_pixel(), {}};
+    meta.extra["exposure_ev"] = std::to_string(cam.settings().exposure);
+    write_exr(out.staging.path(fs::path("images") / (base + ".exr")), img.render.image, ctx.bands, meta);
+    files.set("exr", "images/" + base + ".exr");
+    if (img.std_error) {
+      write_exr(out.staging.path(fs::path("images") / (base + "_stderr.exr")), *img.std_error, ctx.bands, meta);
+      files.set("std_error_exr", "images/" + base + "_stderr.exr");
+    }
+  }
+  if (o.png || o.gif) {
+    Raster tone_mapped = tone_map(img.render.image, ctx.bands, cam.settings().exposure);
+    if (o.png) {
+      write_png(out.staging.path(fs::path("images") / (base + ".png")), tone_mapped);
+      files.set("png", "images/" + base + ".png");
+    }
+    if (o.gif) out.animation[ci].push_back(std::move(tone_mapped));
+  }
+  if (o.false_colour) {
+    write_png(out.staging.path(fs::path("images") / (base + "_false.png")),
+              false_colour(y, cam.width(), cam.height(), scale, ctx.bands.photometric() ? "cd/m2" : "W/m2/sr"));
+    files.set("false_colour", "images/" + base + "_false.png");
+  }
+  return files;
+}
+
+// Step 3d: the verdict on each tracked sign seen from this camera (its luminance, contrast
+// and Jin's visibility through the frame's smoke), for metrics.json and signs.csv / .svg.
+void judge_signs(const Context& ctx, const FrameScene& fs, std::size_t ci, const RenderResult& r,
+                 const std::vector<double>& y, Outputs& out) {
+  const CameraModel& cam = ctx.request.cameras[ci];
+  const std::vector<SignInfo>& signs = ctx.scene.signs;
+  for (std::size_t k = 0; k < signs.size() && r.coverage.size() == signs.size(); ++k) {
+    const JinEstimate jin = jin_estimate(signs[k], cam.settings().position, ctx.scene.camera_tets[ci], ctx.scene.walker,
+                                         fs.medium, ctx.bands, ctx.criteria);
+    const SignVerdict v = sign_verdict(signs[k], cam, r.coverage[k], y, jin, ctx.criteria);
+    out.records.signs.push(sign_json(v, fs.frame));
+    out.history.push_back({v.sign, v.camera, int(fs.frame.index), fs.frame.time, v});
+    ++out.report.signs;
+  }
+}
+
+// Step 3: one camera in one frame: render, count, write the images, judge the signs.
+void project_camera(const Context& ctx, const FrameScene& fs, std::size_t ci, Outputs& out) {
+  const CameraImage img = render_camera(ctx, fs, ci);
+  const RenderResult& r = img.render;
+  out.report.rays += r.rays;
+  out.report.tet_steps += r.tet_steps;
+  out.report.render_seconds += r.seconds;
+  ++out.report.images;
+  const std::vector<double> y = r.image.luminance(ctx.bands);
+  const LogScale scale = log_scale_for(y);
+  const Json files = write_images(ctx, fs.frame, ci, img, y, scale, out);
+  out.records.cameras.push(camera_json(ctx.request.cameras[ci], fs.frame, files, y, scale, r));
+  judge_signs(ctx, fs, ci, r, y, out);
+}
+
+// Step 3e: one sensor grid in one frame: direct illuminance per point, as CSV and heat map.
+void measure_one_sensor(const Context& ctx, const FrameScene& fs, const Sensor& s, Outputs& out) {
+  const FrameRef& f = fs.frame;
+  SensorResult r = measure_sensor(s, ctx.scene.walker, fs.engine ? &*fs.engine : nullptr, ctx.bands,
+                                  mix_seed(name_hash(s.name), f.index));
+  const std::string base = s.name + frame_tag(f.index);
+  write_text_atomically(out.staging.path(fs::path("sensors") / (base + ".csv")), sensor_csv(s, r, ctx.bands, fs.label));
+  // About 400 px wide and at least 120 px high (the scale bar's height), whole pixels per cell.
+  const int magnify = std::clamp(std::max((400 + r.grid.n_u - 1) / r.grid.n_u, (120 + r.grid.n_v - 1) / r.grid.n_v), 1, 64);
+  // Row 0 of the picture is the sensor's last v row, so +v points up in the picture.
+  std::vector<double> flipped(r.illuminance.size());
+  for (int j = 0; j < r.grid.n_v; ++j)
+    for (int i = 0; i < r.grid.n_u; ++i)
+      flipped[static_cast<std::size_t>(r.grid.n_v - 1 - j) * r.grid.n_u + i] = r.illuminance[static_cast<std::size_t>(j) * r.grid.n_u + i];
+  const LogScale scale = log_scale_for(r.illuminance, 4);
+  write_png(out.staging.path(fs::path("sensors") / (base + ".png")),
+            false_colour(flipped, r.grid.n_u, r.grid.n_v, scale, ctx.bands.photometric() ? "lx" : "W/m2", magnify));
+  ++out.report.sensors;
+  out.records.sensors.push(sensor_json(s, f, r, base));
+}
+
+// Step 3 for a whole frame: every camera, then every sensor.
+void project_frame(const Context& ctx, const FrameRef& f, Outputs& out) {
+  out.records.frames.push(frame_json(f));
+  const FrameScene fs(ctx, f);
+  for (std::size_t ci = 0; ci < ctx.request.cameras.size(); ++ci) project_camera(ctx, fs, ci, out);
+  if (ctx.request.sensors)
+    for (const Sensor& s : ctx.c.sensors) measure_one_sensor(ctx, fs, s, out);
+}
+
+// Step 4: the run's own files (GIF animations, sign history, metrics.json), then every staged
+// file into place at once. total_seconds is taken before these last writes, as metrics.json
+// holds it.
+void finish(const Context& ctx, Clock::time_point t_start, double setup_seconds, Outputs& out) {
+  out.report.total_seconds = since(t_start);
+  const solver::Solution* solution = ctx.solution;
+  const std::string method = ctx.scene.reference ? std::string("montecarlo")
+                             : solution && !solution->empty() ? solution->method()
+                                                              : std::string("none");
+  const Json metrics = metrics_json(ctx.c, ctx.bands, method, out.records, ctx.criteria, out.report, setup_seconds);
+  const std::vector<CameraModel>& cameras = ctx.request.cameras;
+  for (std::size_t ci = 0; ci < cameras.size() && ctx.c.output.gif; ++ci)
+    if (!out.animation[ci].empty())
+      write_gif_animation(out.staging.path(fs::path("images") / (cameras[ci].settings().name + ".gif")),
+                          out.animation[ci], ctx.c.output.gif_fps);
+  if (!out.history.empty()) {
+    write_text_atomically(out.staging.path("signs.csv"), sign_history_csv(out.history));
+    write_text_atomically(out.staging.path("signs.svg"), sign_history_svg(out.history, ctx.criteria));
+  }
+  write_text_atomically(out.staging.path("metrics.json"), metrics.dump());
+  out.report.files = out.staging.commit();
 }
 
 }  // namespace
@@ -150,244 +385,18 @@ ProjectionReport run_projection_stage(const Case& c, const mesh::MeshFile& file,
                                       const std::optional<double>& frame_filter, const ProjectionOptions& options) {
   const auto t_start = Clock::now();
   ProjectionReport report;
-  SignCriteria sign_criteria = options.criteria;
-  sign_criteria.fds_visibility_factor = c.medium.visibility_factor;
-  std::vector<SignHistoryRow> history;
+  SignCriteria criteria = options.criteria;
+  criteria.fds_visibility_factor = c.medium.visibility_factor;
   const optics::BandSet bands = optics::BandSet::from_settings(c.solver);
-  const bool photometric = bands.photometric();
-
-  // Everything the user can get wrong is checked before any work.
-  std::vector<CameraModel> cameras;
-  for (const Camera& cam : c.cameras)
-    if (!camera_filter || cam.name == *camera_filter) cameras.emplace_back(cam);
-  if (camera_filter && cameras.empty())
-    throw Error(ErrorCategory::Usage, "the case has no camera named '" + *camera_filter + "'");
-  const bool do_sensors = options.sensors && !camera_filter;
-  if (do_sensors)
-    for (const Sensor& s : c.sensors) sensor_points(s);
-  const std::vector<FrameRef> frames = select_frames(file, frame_filter);
-  if (solution && !solution->empty()) solution->validate();
-
-  mesh::TetWalker walker(file.mesh);
-  const SurfaceShading surfaces(c, file, bands);
-  const direct::SceneLights lights = direct::SceneLights::from_case(c, bands, file.mesh);
-  for (const std::string& s : lights.left_out()) report.notes.push_back("light left out: " + s);
-  std::vector<std::int32_t> camera_tets;
-  for (const CameraModel& cam : cameras) {
-    std::int32_t t = walker.locate(cam.settings().position);
-    if (t < 0) {
-      SourceLocation w = cam.settings().where;
-      w.key = "camera.position";
-      throw Error(ErrorCategory::CaseFile, "camera '" + cam.settings().name + "' is not inside the fluid domain", w);
-    }
-    camera_tets.push_back(t);
-  }
-  const std::vector<SignInfo> signs = photometric ? find_signs(c, surfaces, file.mesh) : std::vector<SignInfo>{};
-  if (!photometric) report.notes.push_back("sign verdicts left out: grey (thermal) band set has no photometry");
-  const bool reference = c.solver.method == "montecarlo";
-#if !VST_HAVE_MONTECARLO
-  if (reference)
-    throw Error(ErrorCategory::NotImplemented, "this VST build has no Monte Carlo path tracer", c.solver.where);
-#endif
-  if (reference) {
-    report.notes.push_back("Monte Carlo reference: images from the path tracer (all light paths), with their "
-                           "standard error in *_stderr.exr; sign verdicts left out (the reference renderer tracks "
-                           "no sign footprints); sensors hold direct light only");
-  } else if (!solution || solution->empty()) {
-    report.notes.push_back("no solution: images hold direct light only");
-  }
-  if (!do_sensors && !c.sensors.empty()) report.notes.push_back("sensors left out: a single camera was asked for");
-  std::vector<int> tracked;
-  for (const SignInfo& s : signs) tracked.push_back(s.region);
-
+  const Request request = check_request(c, file, solution, options, camera_filter, frame_filter);
+  const SharedScene scene(c, file, solution, bands, request, report.notes);
   direct::DirectSettings dsettings = options.direct;
   dsettings.seed = c.solver.seed;
-  Staging staging(out_dir);
-  Json jcams = Json::array(), jsensors = Json::array(), jsigns = Json::array(), jframes = Json::array();
+  const Context ctx{c, file, solution, progress, bands, criteria, dsettings, request, scene};
+  Outputs out(out_dir, request.cameras.size(), report);
   const double setup_seconds = since(t_start);
-
-  std::vector<std::vector<Raster>> animation(cameras.size());  // [output] gif: per camera, per frame
-  for (const FrameRef& f : frames) {
-    jframes.push(Json::object().set("index", static_cast<std::uint64_t>(f.index)).set("time_s", f.time));
-    const direct::MediumOptics medium = direct::MediumOptics::from_mesh_file(file, f.index, c.medium, bands);
-    std::optional<direct::DirectLight> engine;
-    if (!lights.empty()) engine.emplace(walker, medium, lights, dsettings);
-    GatherScene scene;
-    scene.walker = &walker;
-    scene.medium = &medium;
-    scene.surfaces = &surfaces;
-    scene.direct = engine ? &*engine : nullptr;
-    if (solution && !solution->empty()) {
-      scene.solution = solution;
-      scene.solution_frame = solution->frame_for_time(f.time);
-    }
-    const Gatherer gatherer(scene);
-    const std::string label = frame_label(f);
-#if VST_HAVE_MONTECARLO
-    // [solver] method = "montecarlo": every image is the unbiased path tracer's reference
-    // (reference_render.h), with its standard error; no object-space solution is used.
-    std::optional<montecarlo::PathTracer> tracer;
-    if (reference) tracer.emplace(walker, medium, lights, reference_surfaces(surfaces, file.mesh, lights));
-#endif
-
-    for (std::size_t ci = 0; ci < cameras.size(); ++ci) {
-      const CameraModel& cam = cameras[ci];
-      RenderOptions ro;
-      ro.frame_seed = f.index;
-      ro.frame_label = label;
-      ro.tracked_regions = tracked;
-      RenderResult r;
-      std::optional<BandImage> std_error;
-#if VST_HAVE_MONTECARLO
-      if (tracer) {
-        ReferenceImage ref = render_reference(cam, *tracer, bands, camera_tets[ci], {f.index, label}, progress);
-        r.image = std::move(ref.image);
-        r.rays = ref.stats.paths;
-        r.tet_steps = ref.stats.tet_steps;
-        r.seconds = ref.seconds;
-        r.threads = ref.threads;
-        std_error = std::move(ref.std_error);
-      } else
-#endif
-        r = render(cam, gatherer, camera_tets[ci], ro, progress);
-      report.rays += r.rays;
-      report.tet_steps += r.tet_steps;
-      report.render_seconds += r.seconds;
-      ++report.images;
-      const std::vector<double> y = r.image.luminance(bands);
-      const std::string base = cam.settings().name + frame_tag(f.index);
-      Json files = Json::object();
-      if (c.output.exr) {
-        ExrMetadata meta{cam.settings().name, f.time, cam.samples_per_pixel(), {}};
-        meta.extra["exposure_ev"] = std::to_string(cam.settings().exposure);
-        write_exr(staging.path(fs::path("images") / (base + ".exr")), r.image, bands, meta);
-        files.set("exr", "images/" + base + ".exr");
-        if (std_error) {
-          write_exr(staging.path(fs::path("images") / (base + "_stderr.exr")), *std_error, bands, meta);
-          files.set("std_error_exr", "images/" + base + "_stderr.exr");
-        }
-      }
-      if (c.output.png || c.output.gif) {
-        Raster tone_mapped = tone_map(r.image, bands, cam.settings().exposure);
-        if (c.output.png) {
-          write_png(staging.path(fs::path("images") / (base + ".png")), tone_mapped);
-          files.set("png", "images/" + base + ".png");
-        }
-        if (c.output.gif) animation[ci].push_back(std::move(tone_mapped));
-      }
-      LogScale scale = log_scale_for(y);
-      if (c.output.false_colour) {
-        write_png(staging.path(fs::path("images") / (base + "_false.png")),
-                  false_colour(y, cam.width(), cam.height(), scale, photometric ? "cd/m2" : "W/m2/sr"));
-        files.set("false_colour", "images/" + base + "_false.png");
-      }
-      jcams.push(Json::object()
-                     .set("camera", cam.settings().name)
-                     .set("type", cam.settings().type == Camera::Type::Pinhole ? "pinhole" : "equirectangular")
-                     .set("frame", static_cast<std::uint64_t>(f.index))
-                     .set("time_s", f.time)
-                     .set("resolution", Json(Json::Array{cam.width(), cam.height()}))
-                     .set("samples_per_pixel", cam.samples_per_pixel())
-                     .set("exposure_ev", cam.settings().exposure)
-                     .set("files", files)
-                     .set("luminance", luminance_stats(y))
-                     .set("false_colour_scale", Json(Json::Array{scale.lo, scale.hi}))
-                     .set("rays", r.rays)
-                     .set("rays_escaped", r.rays_escaped)
-                     .set("tet_steps", r.tet_steps)
-                     .set("seconds", r.seconds)
-                     .set("threads", r.threads)
-                     .set("rays_per_second", r.seconds > 0 ? static_cast<double>(r.rays) / r.seconds : 0.0)
-                     .set("tet_steps_per_second", r.seconds > 0 ? static_cast<double>(r.tet_steps) / r.seconds : 0.0));
-      for (std::size_t k = 0; k < signs.size() && r.coverage.size() == signs.size(); ++k) {
-        const JinEstimate jin =
-            jin_estimate(signs[k], cam.settings().position, camera_tets[ci], walker, medium, bands, sign_criteria);
-        const SignVerdict v = sign_verdict(signs[k], cam, r.coverage[k], y, jin, sign_criteria);
-        jsigns.push(sign_json(v, f));
-        history.push_back({v.sign, v.camera, int(f.index), f.time, v});
-        ++report.signs;
-      }
-    }
-
-    if (do_sensors)
-      for (const Sensor& s : c.sensors) {
-        SensorResult r = measure_sensor(s, walker, engine ? &*engine : nullptr, bands, mix_seed(name_hash(s.name), f.index));
-        const std::string base = s.name + frame_tag(f.index);
-        write_text_atomically(staging.path(fs::path("sensors") / (base + ".csv")), sensor_csv(s, r, bands, label));
-        // About 400 px wide and at least 120 px high (the scale bar's height), whole pixels per cell.
-        const int magnify = std::clamp(std::max((400 + r.grid.n_u - 1) / r.grid.n_u, (120 + r.grid.n_v - 1) / r.grid.n_v), 1, 64);
-        // Row 0 of the picture is the sensor's last v row, so +v points up in the picture.
-        std::vector<double> flipped(r.illuminance.size());
-        for (int j = 0; j < r.grid.n_v; ++j)
-          for (int i = 0; i < r.grid.n_u; ++i)
-            flipped[static_cast<std::size_t>(r.grid.n_v - 1 - j) * r.grid.n_u + i] = r.illuminance[static_cast<std::size_t>(j) * r.grid.n_u + i];
-        const LogScale scale = log_scale_for(r.illuminance, 4);
-        write_png(staging.path(fs::path("sensors") / (base + ".png")),
-                  false_colour(flipped, r.grid.n_u, r.grid.n_v, scale, photometric ? "lx" : "W/m2", magnify));
-        ++report.sensors;
-        jsensors.push(Json::object()
-                          .set("sensor", s.name)
-                          .set("frame", static_cast<std::uint64_t>(f.index))
-                          .set("time_s", f.time)
-                          .set("grid", Json(Json::Array{r.grid.n_u, r.grid.n_v}))
-                          .set("normal", vec3(r.grid.normal))
-                          .set("points", static_cast<std::uint64_t>(r.stats.points))
-                          .set("points_outside", static_cast<std::uint64_t>(r.stats.points_outside))
-                          .set("E_min", r.stats.min)
-                          .set("E_mean", r.stats.mean)
-                          .set("E_max", r.stats.max)
-                          .set("uniformity_min_mean", r.stats.uniformity)
-                          .set("csv", "sensors/" + base + ".csv")
-                          .set("png", "sensors/" + base + ".png")
-                          .set("seconds", r.seconds));
-      }
-  }
-
-  const SignCriteria& k = sign_criteria;
-  Json criteria = Json::object()
-                      .set("min_safety_luminance_cd_m2", k.min_safety_luminance)
-                      .set("threshold_contrast", k.threshold_contrast)
-                      .set("jin_C_emitting", k.jin_emitting)
-                      .set("jin_C_reflecting", k.jin_reflecting)
-                      .set("fds_visibility_factor", k.fds_visibility_factor)
-                      .set("fds_max_visibility_m", k.fds_max_visibility);
-  Json notes = Json::array();
-  for (const std::string& n : report.notes) notes.push(n);
-  report.total_seconds = since(t_start);
-  Json metrics = Json::object()
-                     .set("format", "vst-metrics")
-                     .set("format_version", 1)
-                     .set("case", c.title)
-                     .set("bands", bands.name())
-                     .set("radiance_unit", radiance_unit(bands))
-                     .set("illuminance_unit", photometric ? "lx" : "W/m^2")
-                     .set("solution", reference ? std::string("montecarlo") : solution && !solution->empty() ? solution->method() : std::string("none"))
-                     .set("threads", omp_get_max_threads())
-                     .set("frames", jframes)
-                     .set("cameras", jcams)
-                     .set("sensors", jsensors)
-                     .set("sign_criteria", criteria)
-                     .set("signs", jsigns)
-                     .set("notes", notes)
-                     .set("timings", Json::object()
-                                         .set("setup_seconds", setup_seconds)
-                                         .set("render_seconds", report.render_seconds)
-                                         .set("total_seconds", report.total_seconds)
-                                         .set("rays", report.rays)
-                                         .set("tet_steps", report.tet_steps)
-                                         .set("rays_per_second", report.render_seconds > 0 ? report.rays / report.render_seconds : 0.0)
-                                         .set("tet_steps_per_second",
-                                              report.render_seconds > 0 ? report.tet_steps / report.render_seconds : 0.0));
-  for (std::size_t ci = 0; ci < cameras.size() && c.output.gif; ++ci)
-    if (!animation[ci].empty())
-      write_gif_animation(staging.path(fs::path("images") / (cameras[ci].settings().name + ".gif")), animation[ci],
-                          c.output.gif_fps);
-  if (!history.empty()) {
-    write_text_atomically(staging.path("signs.csv"), sign_history_csv(history));
-    write_text_atomically(staging.path("signs.svg"), sign_history_svg(history, sign_criteria));
-  }
-  write_text_atomically(staging.path("metrics.json"), metrics.dump());
-  report.files = staging.commit();
+  for (const FrameRef& f : request.frames) project_frame(ctx, f, out);
+  finish(ctx, t_start, setup_seconds, out);
   return report;
 }
 
