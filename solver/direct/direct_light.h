@@ -181,6 +181,19 @@ private:
               IncidentDirect& out) const;
   // Adds ∫_tet G dV and ∫_tet q dV of point light l (g: bands, q: 3 x bands), near-field rule.
   void near_field(std::size_t l, std::int32_t tet, double* g, double* q) const;
+  // Whether every band of s is 0 (a light sample that brings nothing: no shadow ray).
+  static bool all_zero(const BandSpectrum& s);
+  // The part of a ray that holds a scattering sample: an index for the caller (its segment)
+  // and the tet; index < 0: no scattering there.
+  struct Piece {
+    std::ptrdiff_t index = -1;
+    std::int32_t tet = -1;
+  };
+  // The single scattering of one non-point light along a range of a view ray, shared by
+  // in_scatter and in_scatter_path (defined and used in direct_scatter.cpp only).
+  template <class Guide, class Locate, class Scatter>
+  void area_in_scatter(const SceneLight& l, const ViewSegment& range, Rng& rng, const Guide& guide,
+                       const Locate& locate, const Scatter& scatter) const;
 
   const mesh::TetWalker& walker_;
   const mesh::TetMesh& mesh_;
