@@ -16,5 +16,5 @@ vst_test(projection_indirect_surface_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/indi
 vst_test(projection_image_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/image_test.cpp LIBS vst_projection PkgConfig::OIIO LABELS unit)
 vst_test(projection_stage_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/stage_test.cpp ${VST_PROJECTION_TEST_UTIL}
          LIBS vst_projection LABELS unit)
-vst_test(projection_corridor_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/corridor_test.cpp LIBS vst_projection LABELS slow)
+vst_test(projection_corridor_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/corridor_test.cpp LIBS vst_projection vst_solver LABELS slow)
 vst_test(projection_sign_history_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/sign_history_test.cpp LIBS vst_projection LABELS unit)
