@@ -3,3 +3,5 @@ vst_test(atomic_file_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/atomic_file_test.cpp
 vst_test(file_exists_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/file_exists_test.cpp LIBS vst_core)
 vst_test(data_dir_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/data_dir_test.cpp LIBS vst_core)
 vst_test(error_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/error_test.cpp LIBS vst_core)
+vst_test(parallel_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/parallel_test.cpp LIBS vst_core OpenMP::OpenMP_CXX)
+vst_test(random_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/random_test.cpp LIBS vst_core)
