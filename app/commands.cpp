@@ -39,14 +39,13 @@ void check_overwrite(const Options& o, const Case& c, const fs::path& file) {
 void check_converged(const Options& o, const solver::SolveReport& r, const fs::path& out) {
   if (r.unconverged.empty()) return;
   if (o.allow_unconverged) {
-    spdlog::warn("accepting an unconverged solution (--allow-unconverged): {} shortfall(s), first: {}",
-                 r.unconverged.size(), r.unconverged.front());
+    spdlog::warn("accepting an unconverged solution (--allow-unconverged): {} shortfall(s), first: {}", r.unconverged.size(),
+                 r.unconverged.front());
     return;
   }
   throw Error(ErrorCategory::Unconverged,
-              "the solve stopped short of [solver] tolerance or energy balance in " +
-                  std::to_string(r.unconverged.size()) + " band(s) (" + r.unconverged.front() +
-                  (r.unconverged.size() > 1 ? ", ..." : "") +
+              "the solve stopped short of [solver] tolerance or energy balance in " + std::to_string(r.unconverged.size()) +
+                  " band(s) (" + r.unconverged.front() + (r.unconverged.size() > 1 ? ", ..." : "") +
                   "); the solution is written and marked unconverged: raise solver.max_iterations, or pass "
                   "--allow-unconverged to accept it",
               {(out / "solution.h5").string()});
@@ -90,10 +89,10 @@ int cmd_check(const Options& o) {
               c.file.string().c_str(), c.enclosures.size(), c.obstructions.size(), c.geometry.size(), c.surfaces.size());
   std::printf("  %zu material(s), %zu light(s), %zu camera(s), %zu sensor(s); medium: %s; solver: %s, bands %s\n",
               c.materials.size(), c.lights.size(), c.cameras.size(), c.sensors.size(),
-              c.medium.type == MediumSettings::Type::None ? "none"
-              : c.medium.type == MediumSettings::Type::Homogeneous ? "homogeneous"
-              : c.medium.type == MediumSettings::Type::Grid        ? "grid"
-                                                                   : "fds",
+              c.medium.type == MediumSettings::Type::None              ? "none"
+                  : c.medium.type == MediumSettings::Type::Homogeneous ? "homogeneous"
+                  : c.medium.type == MediumSettings::Type::Grid        ? "grid"
+                                                                       : "fds",
               to_string(c.solver.method), to_string(c.solver.bands));
   std::printf("  output folder: %s\n", output_dir(o, c).string().c_str());
   std::printf("case OK\n");
@@ -142,19 +141,23 @@ namespace {
 std::optional<solver::SolutionFile> load_solution(const Case& c, const mesh::MeshFile& m, const fs::path& out) {
   const fs::path path = out / "solution.h5";
   if (c.solver.method == SolverMethod::None || c.solver.method == SolverMethod::MonteCarlo) {
-    if (file_exists(path, {path.string()}, ErrorCategory::Io)) spdlog::info("[solver] method = none: {} is not used", path.string());
+    if (file_exists(path, {path.string()}, ErrorCategory::Io))
+      spdlog::info("[solver] method = none: {} is not used", path.string());
     return std::nullopt;
   }
   if (!file_exists(path, {path.string()}, ErrorCategory::Io)) {
-    spdlog::warn("left out: multiply scattered and interreflected light — no solution.h5 (run 'vst solve'), so the "
-                 "images hold direct light only (emission, single scattering, one diffuse reflection)");
+    spdlog::warn(
+        "left out: multiply scattered and interreflected light — no solution.h5 (run 'vst solve'), so the "
+        "images hold direct light only (emission, single scattering, one diffuse reflection)");
     return std::nullopt;
   }
   solver::SolutionFile s = solver::read_solution_file(path);
   for (std::size_t i = 0; i < s.reports.size(); ++i)
     for (const std::string& u : s.reports[i].unconverged)
-      spdlog::warn("solution.h5 frame {} is marked unconverged ({}): its images show a field short of [solver] "
-                   "tolerance", i, u);
+      spdlog::warn(
+          "solution.h5 frame {} is marked unconverged ({}): its images show a field short of [solver] "
+          "tolerance",
+          i, u);
   if (s.mesh_fingerprint != solver::mesh_fingerprint(m.mesh))
     throw Error(ErrorCategory::InputFile, "solution.h5 was solved on another mesh than mesh.h5: re-run 'vst solve'",
                 {path.string()});
@@ -199,7 +202,8 @@ int cmd_run(const Options& o) {
   // Refuse up front, before any stage runs, if a result would be replaced without --overwrite.
   check_overwrite(o, c, out / "mesh.h5");
   // The Monte Carlo reference has no object-space stage: `vst project` renders it.
-  const bool solve = c.solver.method != SolverMethod::None && c.solver.method != SolverMethod::MonteCarlo && o.until != "mesh";
+  const bool solve =
+      c.solver.method != SolverMethod::None && c.solver.method != SolverMethod::MonteCarlo && o.until != "mesh";
   if (solve) check_overwrite(o, c, out / "solution.h5");
   if (o.until != "mesh" && o.until != "solve") check_overwrite(o, c, out / "metrics.json");
   ConsoleProgress progress(o.quiet);

@@ -14,7 +14,7 @@ struct Options {
   bool allow_unconverged = false;  // solve, run: accept (exit 0, go on to projection) an unconverged solve
   std::string camera, until;
   double frame = -1;
-  std::vector<std::string> names;  // validate: comparisons to run
+  std::vector<std::string> names;                    // validate: comparisons to run
   bool report = false, slow = false, stiff = false;  // validate: --report, --slow, --stiff
   std::filesystem::path manifest;
   std::string methods = "zone,dom,dom_fds,dom_fc";  // compare: comma-separated methods

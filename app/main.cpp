@@ -17,8 +17,9 @@
 
 int main(int argc, char** argv) {
   using namespace vst;
-  CLI::App cli{"VST — Visibility Simulation Tool: light, luminance and visibility in smoke-filled buildings.\n"
-               "Stages: mesh (case -> out/mesh.h5), solve (-> out/solution.h5), project (-> images, sensors)."};
+  CLI::App cli{
+      "VST — Visibility Simulation Tool: light, luminance and visibility in smoke-filled buildings.\n"
+      "Stages: mesh (case -> out/mesh.h5), solve (-> out/solution.h5), project (-> images, sensors)."};
   cli.set_version_flag("--version", std::string("vst ") + app::version() + " (commit " + app::commit() + ")");
   cli.require_subcommand(1);
   cli.footer(exit_codes_help());
@@ -32,7 +33,9 @@ int main(int argc, char** argv) {
   cli.add_flag("--overwrite", opt.overwrite, "Allow writing into an output folder that already holds results");
   cli.add_flag("-q,--quiet", opt.quiet, "No progress display");
 
-  auto add_case = [&](CLI::App* sub) { sub->add_option("case", opt.case_file, "Case file (TOML)")->required()->check(CLI::ExistingFile); };
+  auto add_case = [&](CLI::App* sub) {
+    sub->add_option("case", opt.case_file, "Case file (TOML)")->required()->check(CLI::ExistingFile);
+  };
   auto* check = cli.add_subcommand("check", "Parse and validate a case and every file it names; print a summary");
   add_case(check);
   auto* mesh = cli.add_subcommand("mesh", "Mesh stage: exact domain, patches, tetrahedra, medium -> out/mesh.h5");
@@ -53,20 +56,26 @@ int main(int argc, char** argv) {
   auto* validate = cli.add_subcommand("validate", "Run the validation manifest: error against run time per comparison");
   validate->add_option("names", opt.names, "Only these comparisons (default: all)");
   validate->add_option("--manifest", opt.manifest, "Manifest file (default: the source tree's validation/manifest.toml)");
-  validate->add_flag("--report", opt.report, "Also write report.md and report/*.png (error against time) beside the manifest");
+  validate->add_flag("--report", opt.report,
+                     "Also write report.md and report/*.png (error against time) beside the manifest");
   validate->add_flag("--slow", opt.slow, "Include the comparisons marked slow = true");
-  validate->add_flag("--stiff", opt.stiff, "Run the stiff and extreme matrix instead (names: its cases); writes validation/stiff.md");
+  validate->add_flag("--stiff", opt.stiff,
+                     "Run the stiff and extreme matrix instead (names: its cases); writes validation/stiff.md");
   auto* optics = cli.add_subcommand("optics", "Print the soot optics per band for the case's medium and band set");
   add_case(optics);
-  auto* compare = cli.add_subcommand("compare", "Solve an FDS run's grey radiation problem with VST; compare G and wall fluxes");
+  auto* compare =
+      cli.add_subcommand("compare", "Solve an FDS run's grey radiation problem with VST; compare G and wall fluxes");
   add_case(compare);
-  compare->add_option("--methods", opt.methods, "Comma-separated: zone, dom, dom_fds (DOM with FDS's angles and scheme); suffix _fc: with FDS's flame-zone emission correction");
+  compare->add_option("--methods", opt.methods,
+                      "Comma-separated: zone, dom, dom_fds (DOM with FDS's angles and scheme); suffix _fc: with FDS's "
+                      "flame-zone emission correction");
   compare->add_option("--frame", opt.frame, "Only the FDS slice frame at this time (s)");
   app::OpenFoamOptions foam;
   auto* openfoam = cli.add_subcommand("openfoam", "OpenFOAM v1912 round trip of a grey case (docs/openfoam.md)");
   openfoam->require_subcommand(1);
   auto* foam_export = openfoam->add_subcommand("export", "Write CASE as an OpenFOAM case in DIR (polyMesh, fields, fvDOM)");
-  auto* foam_compare = openfoam->add_subcommand("compare", "Read DIR's OpenFOAM result, solve CASE with VST, print the table");
+  auto* foam_compare =
+      openfoam->add_subcommand("compare", "Read DIR's OpenFOAM result, solve CASE with VST, print the table");
   for (auto* sub : {foam_export, foam_compare}) {
     add_case(sub);
     sub->add_option("dir", foam.dir, "OpenFOAM case folder")->required();

@@ -25,8 +25,8 @@ void ConsoleProgress::advance(std::size_t done) {
   const double f = double(done_) / double(total_);
   if (tty_) {
     const int width = 30, filled = int(f * width + 0.5);
-    std::fprintf(stderr, "\r%s [%.*s%*s] %5.1f %%", step_.c_str(), filled, "##############################",
-                 width - filled, "", 100 * f);
+    std::fprintf(stderr, "\r%s [%.*s%*s] %5.1f %%", step_.c_str(), filled, "##############################", width - filled,
+                 "", 100 * f);
   } else {
     const int decile = int(f * 10);
     if (decile == last_decile_) return;

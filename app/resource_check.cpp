@@ -37,7 +37,8 @@ ResourceEstimate estimate_resources(const Case& c) {
   if (c.solver.method != SolverMethod::None) {
     const double K = c.solver.method == SolverMethod::Dom ? double((c.solver.sh_order + 1) * (c.solver.sh_order + 1)) : 1.0;
     solution_bytes = e.tets * bands * K * 8 * frames;
-    if (solution_bytes > best) best = solution_bytes, e.largest = "the stored solution (mesh.max_tet_volume, solver.sh_order)";
+    if (solution_bytes > best)
+      best = solution_bytes, e.largest = "the stored solution (mesh.max_tet_volume, solver.sh_order)";
     if (c.solver.method == SolverMethod::Dom) {
       const double dom = e.tets * c.solver.quadrature.nominal_directions() * bands * 8;
       solution_bytes += dom;
@@ -70,9 +71,8 @@ void check_resources(const Case& c, double available) {
   const ResourceEstimate e = estimate_resources(c);
   if (e.bytes <= available) return;
   std::ostringstream s;
-  s << "this case needs at least " << gib(e.bytes) << " of memory (at least " << std::llround(e.tets)
-    << " tets) but " << gib(available) << " is available; the largest part is " << e.largest
-    << ": coarsen that setting";
+  s << "this case needs at least " << gib(e.bytes) << " of memory (at least " << std::llround(e.tets) << " tets) but "
+    << gib(available) << " is available; the largest part is " << e.largest << ": coarsen that setting";
   throw Error(ErrorCategory::Usage, s.str(), {c.file.string()});
 }
 

@@ -18,9 +18,9 @@
 namespace vst::app {
 
 struct ResourceEstimate {
-  double tets = 0;            // lower bound of the tet count
-  double bytes = 0;           // lower bound of the peak memory
-  std::string largest;        // the item that dominates, and the key that sets it
+  double tets = 0;      // lower bound of the tet count
+  double bytes = 0;     // lower bound of the peak memory
+  std::string largest;  // the item that dominates, and the key that sets it
 };
 
 ResourceEstimate estimate_resources(const Case& c);

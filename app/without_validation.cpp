@@ -8,7 +8,8 @@ namespace vst::app {
 namespace {
 [[noreturn]] void not_built(const char* command) {
   throw Error(ErrorCategory::NotImplemented,
-              std::string("'vst ") + command + "' is not in this build: configure with -DVST_VALIDATION=ON (or -DVST_TESTS=ON) and rebuild");
+              std::string("'vst ") + command +
+                  "' is not in this build: configure with -DVST_VALIDATION=ON (or -DVST_TESTS=ON) and rebuild");
 }
 }  // namespace
 

@@ -62,8 +62,7 @@ void write_atomically(const fs::path& path, const std::function<void(const fs::p
   fs::rename(tmp, path, ec);
   if (ec) {
     fs::remove(tmp, ec);
-    throw Error(ErrorCategory::Io, "cannot move the finished output into place: " + ec.message(),
-                {path.string()});
+    throw Error(ErrorCategory::Io, "cannot move the finished output into place: " + ec.message(), {path.string()});
   }
 }
 
@@ -81,8 +80,7 @@ void refuse_overwrite_of_inputs(const fs::path& output, const std::vector<fs::pa
   for (const auto& in : inputs) {
     if (!fs::exists(in, ec) || !fs::exists(output, ec)) continue;
     if (fs::equivalent(in, output, ec))
-      throw Error(ErrorCategory::Io,
-                  "refusing to write over the input file '" + in.string() + "'", {output.string()});
+      throw Error(ErrorCategory::Io, "refusing to write over the input file '" + in.string() + "'", {output.string()});
   }
 }
 

@@ -11,8 +11,7 @@ namespace vst {
 
 // Calls write(tmp_path) and, if it returns normally, renames tmp_path to `path`.
 // On an exception the temporary file is removed and the exception propagates.
-void write_atomically(const std::filesystem::path& path,
-                      const std::function<void(const std::filesystem::path& tmp)>& write);
+void write_atomically(const std::filesystem::path& path, const std::function<void(const std::filesystem::path& tmp)>& write);
 
 // Removes the entries of `dir` named prefix + PID or prefix + PID + "." + anything (files, or
 // folders with their contents) whose process PID no longer exists: what runs killed mid-write
@@ -26,7 +25,6 @@ void create_folder(const std::filesystem::path& dir);
 void write_text_atomically(const std::filesystem::path& path, const std::string& text);
 
 // Refuses (vst::Error Io) to let an output path coincide with one of the user's inputs.
-void refuse_overwrite_of_inputs(const std::filesystem::path& output,
-                                const std::vector<std::filesystem::path>& inputs);
+void refuse_overwrite_of_inputs(const std::filesystem::path& output, const std::vector<std::filesystem::path>& inputs);
 
 }  // namespace vst

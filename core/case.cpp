@@ -46,8 +46,7 @@ namespace {
 void apply_override(toml::table& root, const std::string& text) {
   const SourceLocation where{"command line", 0, 0, text};
   const auto eq = text.find('=');
-  if (eq == std::string::npos || eq == 0)
-    throw Error(ErrorCategory::Usage, "override must read key=value", where);
+  if (eq == std::string::npos || eq == 0) throw Error(ErrorCategory::Usage, "override must read key=value", where);
   const std::string key = text.substr(0, eq), value = text.substr(eq + 1);
   toml::table parsed;
   try {
@@ -70,7 +69,8 @@ void apply_override(toml::table& root, const std::string& text) {
         if (auto* et = e.as_table(); et && et->contains("name") && (*et)["name"].value_or(std::string()) == p) found = &e;
       if (!found && !p.empty() && std::all_of(p.begin(), p.end(), ::isdigit) && std::stoul(p) < arr->size())
         found = arr->get(std::stoul(p));
-      if (!found) throw Error(ErrorCategory::Usage, "no element named or numbered '" + p + "' in '" + parts[i - 1] + "'", where);
+      if (!found)
+        throw Error(ErrorCategory::Usage, "no element named or numbered '" + p + "' in '" + parts[i - 1] + "'", where);
       cur = found;
     } else {
       throw Error(ErrorCategory::Usage, "'" + p + "' is not a table", where);
@@ -120,12 +120,12 @@ GeometryFile read_geometry(TableReader r, const fs::path& folder) {
   if (!r.has("file")) r.fail("", "missing required key 'file'");
   g.file = r.file_path("file", folder);
   const std::string ext = g.file.extension().string();
-  if (ext != ".obj" && ext != ".ply" && ext != ".stl" && ext != ".off" && ext != ".OBJ" && ext != ".PLY" &&
-      ext != ".STL" && ext != ".OFF")
+  if (ext != ".obj" && ext != ".ply" && ext != ".stl" && ext != ".off" && ext != ".OBJ" && ext != ".PLY" && ext != ".STL" &&
+      ext != ".OFF")
     r.fail("file", "unsupported mesh format '" + ext + "' (use .obj, .ply, .stl or .off)");
   if (!file_exists(g.file, r.where("file"))) r.fail("file", "file not found: " + g.file.string());
-  g.role = r.choice("role", "obstruction", {"obstruction", "enclosure"}) == "enclosure"
-               ? GeometryFile::Role::Enclosure : GeometryFile::Role::Obstruction;
+  g.role = r.choice("role", "obstruction", {"obstruction", "enclosure"}) == "enclosure" ? GeometryFile::Role::Enclosure
+                                                                                        : GeometryFile::Role::Obstruction;
   g.material = r.string("material", "default");
   g.scale = r.positive("scale", 1.0);
   g.translate = r.vec3("translate", g.translate);
@@ -158,7 +158,8 @@ Material read_material(TableReader r, const fs::path& folder) {
   m.luminance = r.non_negative("luminance", m.luminance);
   m.color = r.rgb_non_negative("color", m.color);
   m.texture = r.file_path("texture", folder);
-  if (!m.texture.empty() && !file_exists(m.texture, r.where("texture"))) r.fail("texture", "file not found: " + m.texture.string());
+  if (!m.texture.empty() && !file_exists(m.texture, r.where("texture")))
+    r.fail("texture", "file not found: " + m.texture.string());
   m.open = r.boolean("open", m.open);
   m.open_luminance = r.rgb_non_negative("open_luminance", m.open_luminance);
   m.emissivity = r.in_range("emissivity", m.emissivity, 0.0, 1.0);
@@ -207,7 +208,8 @@ SootOpticsSettings read_optics(TableReader r) {
   o.where = r.where();
   const std::string model = r.choice("model", "fixed", {"fixed", "mie", "rdg"});
   o.model = model == "fixed" ? SootOpticsSettings::Model::Fixed
-            : model == "mie" ? SootOpticsSettings::Model::Mie : SootOpticsSettings::Model::Rdg;
+      : model == "mie"       ? SootOpticsSettings::Model::Mie
+                             : SootOpticsSettings::Model::Rdg;
   o.wavelength_exponent = r.in_range("wavelength_exponent", o.wavelength_exponent, 0.0, 4.0);
   o.n = r.positive("n", o.n);
   o.k = r.non_negative("k", o.k);
@@ -226,22 +228,22 @@ MediumSettings read_medium(TableReader r, const fs::path& folder) {
   MediumSettings m;
   m.where = r.where();
   const std::string type = r.choice("type", "none", {"none", "homogeneous", "grid", "fds"});
-  m.type = type == "none"          ? MediumSettings::Type::None
-           : type == "homogeneous" ? MediumSettings::Type::Homogeneous
-           : type == "grid"        ? MediumSettings::Type::Grid
-                                   : MediumSettings::Type::Fds;
+  m.type = type == "none"     ? MediumSettings::Type::None
+      : type == "homogeneous" ? MediumSettings::Type::Homogeneous
+      : type == "grid"        ? MediumSettings::Type::Grid
+                              : MediumSettings::Type::Fds;
   if (m.type == MediumSettings::Type::None) {
     r.finish();
     return m;
   }
   if (m.type == MediumSettings::Type::Fds) {
     // FDS outputs: soot density, extinction, optical density or visibility (inverted with C).
-    const std::string q = r.choice("quantity", "soot_density",
-                                   {"soot_density", "extinction_coefficient", "optical_density", "visibility"});
-    m.fds_quantity = q == "soot_density"             ? MediumSettings::FdsQuantity::SootDensity
-                     : q == "extinction_coefficient" ? MediumSettings::FdsQuantity::Extinction
-                     : q == "optical_density"        ? MediumSettings::FdsQuantity::OpticalDensity
-                                                     : MediumSettings::FdsQuantity::Visibility;
+    const std::string q =
+        r.choice("quantity", "soot_density", {"soot_density", "extinction_coefficient", "optical_density", "visibility"});
+    m.fds_quantity = q == "soot_density" ? MediumSettings::FdsQuantity::SootDensity
+        : q == "extinction_coefficient"  ? MediumSettings::FdsQuantity::Extinction
+        : q == "optical_density"         ? MediumSettings::FdsQuantity::OpticalDensity
+                                         : MediumSettings::FdsQuantity::Visibility;
     m.quantity = q == "soot_density" ? MediumSettings::Quantity::SootDensity : MediumSettings::Quantity::Extinction;
     if (!r.has("file")) r.fail("", "missing required key 'file' (the FDS run's .smv)");
     m.file = r.file_path("file", folder);
@@ -254,7 +256,8 @@ MediumSettings read_medium(TableReader r, const fs::path& folder) {
     m.visibility_factor = r.positive("visibility_factor", m.visibility_factor);
   } else {
     m.quantity = r.choice("quantity", "soot_density", {"soot_density", "extinction_coefficient"}) == "soot_density"
-                     ? MediumSettings::Quantity::SootDensity : MediumSettings::Quantity::Extinction;
+        ? MediumSettings::Quantity::SootDensity
+        : MediumSettings::Quantity::Extinction;
   }
   if (m.type == MediumSettings::Type::Homogeneous) {
     if (!r.has("value")) r.fail("", "missing required key 'value' (kg/m^3 or 1/m)");
@@ -334,7 +337,7 @@ Camera read_camera(TableReader r) {
   c.where = r.where();
   c.name = r.required_string("name");
   c.type = r.choice("type", "pinhole", {"pinhole", "equirectangular"}) == "pinhole" ? Camera::Type::Pinhole
-                                                                                  : Camera::Type::Equirectangular;
+                                                                                    : Camera::Type::Equirectangular;
   c.position = r.required_vec3("position");
   c.look_at = r.required_vec3("look_at");
   c.up = r.vec3("up", c.up);
@@ -343,7 +346,8 @@ Camera read_camera(TableReader r) {
   if (glm::length(c.up) == 0 || std::abs(glm::dot(d, glm::normalize(c.up))) > 1 - 1e-9)
     r.fail("up", "must be non-zero and not parallel to the view direction");
   if (c.type == Camera::Type::Pinhole) c.fov = r.in_range("fov", c.fov, 1.0, 170.0);
-  c.resolution = read_resolution(r, "resolution", c.type == Camera::Type::Pinhole ? c.resolution : std::array<int, 2>{1024, 512});
+  c.resolution =
+      read_resolution(r, "resolution", c.type == Camera::Type::Pinhole ? c.resolution : std::array<int, 2>{1024, 512});
   c.samples_per_pixel = int(r.integer("samples_per_pixel", c.samples_per_pixel, 1, 65536));
   c.exposure = r.in_range("exposure", c.exposure, -30.0, 30.0);
   r.finish();
@@ -366,7 +370,8 @@ Sensor read_sensor(TableReader r) {
   if (glm::length(s.normal) == 0) r.fail("normal", "must not be the zero vector");
   s.normal = glm::normalize(s.normal);
   s.resolution = read_resolution(r, "resolution", s.resolution);
-  if (zero == 3 && (s.resolution[0] != 1 || s.resolution[1] != 1)) r.fail("resolution", "a point sensor has resolution [1, 1]");
+  if (zero == 3 && (s.resolution[0] != 1 || s.resolution[1] != 1))
+    r.fail("resolution", "a point sensor has resolution [1, 1]");
   r.finish();
   return s;
 }
@@ -497,9 +502,18 @@ Case parse_case(const std::string& text, const fs::path& file, const std::vector
     for (const auto& e : v) out.first.push_back(e.name), out.second.push_back(e.where);
     return out;
   };
-  { auto [n, w] = names(c.materials); check_unique(n, w, "material"); }
-  { auto [n, w] = names(c.cameras); check_unique(n, w, "camera"); }
-  { auto [n, w] = names(c.sensors); check_unique(n, w, "sensor"); }
+  {
+    auto [n, w] = names(c.materials);
+    check_unique(n, w, "material");
+  }
+  {
+    auto [n, w] = names(c.cameras);
+    check_unique(n, w, "camera");
+  }
+  {
+    auto [n, w] = names(c.sensors);
+    check_unique(n, w, "sensor");
+  }
   return c;
 }
 

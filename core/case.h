@@ -54,8 +54,8 @@ struct GeometryFile {
   std::filesystem::path file;  // resolved against the case file's folder
   Role role = Role::Obstruction;
   std::string material;
-  double scale = 1.0;              // file units to metres
-  glm::dvec3 translate{0};         // m, applied after scaling
+  double scale = 1.0;       // file units to metres
+  glm::dvec3 translate{0};  // m, applied after scaling
   SourceLocation where;
 };
 
@@ -72,14 +72,14 @@ struct SurfaceRegion {
 // [[material]]
 struct Material {
   std::string name;
-  Rgb reflectance{0.5};         // -, diffuse (Lambertian) reflectance per band, 0..1
-  double luminance = 0;         // cd/m^2, emitted luminance (Y) of a self-luminous surface
-  Rgb color{1.0};               // -, linear RGB chromaticity of the emission (scaled so Y = luminance)
+  Rgb reflectance{0.5};           // -, diffuse (Lambertian) reflectance per band, 0..1
+  double luminance = 0;           // cd/m^2, emitted luminance (Y) of a self-luminous surface
+  Rgb color{1.0};                 // -, linear RGB chromaticity of the emission (scaled so Y = luminance)
   std::filesystem::path texture;  // optional image modulating the emission (e.g. an EXIT pictogram)
-  bool open = false;            // an opening: absorbs all light that reaches it (to the outside)
-  Rgb open_luminance{0};        // cd/m^2 per band, light entering through an opening
-  double emissivity = 0.9;      // -, grey thermal mode
-  double temperature = 293.15;  // K, grey thermal mode
+  bool open = false;              // an opening: absorbs all light that reaches it (to the outside)
+  Rgb open_luminance{0};          // cd/m^2 per band, light entering through an opening
+  double emissivity = 0.9;        // -, grey thermal mode
+  double temperature = 293.15;    // K, grey thermal mode
   SourceLocation where;
 };
 
@@ -88,15 +88,15 @@ struct Light {
   enum class Type { Point, Spot, Ies, Eulumdat };
   std::string name;
   Type type = Type::Point;
-  glm::dvec3 position{0};        // m
-  glm::dvec3 direction{0, 0, -1};// -, axis (spot) or luminaire nadir (photometric files)
-  glm::dvec3 up{1, 0, 0};        // -, C=0 direction of a photometric file
-  double intensity = 0;          // cd, point and spot on-axis
-  double cone_angle = 30;        // deg, spot: half-angle where intensity reaches 0
-  double falloff_angle = 25;     // deg, spot: half-angle of the full-intensity core
-  std::filesystem::path file;    // IES LM-63 or EULUMDAT
-  double multiplier = 1.0;       // -, scales a photometric file
-  Rgb color{1.0};                // -, linear RGB chromaticity (scaled so Y matches photometry)
+  glm::dvec3 position{0};          // m
+  glm::dvec3 direction{0, 0, -1};  // -, axis (spot) or luminaire nadir (photometric files)
+  glm::dvec3 up{1, 0, 0};          // -, C=0 direction of a photometric file
+  double intensity = 0;            // cd, point and spot on-axis
+  double cone_angle = 30;          // deg, spot: half-angle where intensity reaches 0
+  double falloff_angle = 25;       // deg, spot: half-angle of the full-intensity core
+  std::filesystem::path file;      // IES LM-63 or EULUMDAT
+  double multiplier = 1.0;         // -, scales a photometric file
+  Rgb color{1.0};                  // -, linear RGB chromaticity (scaled so Y matches photometry)
   SourceLocation where;
 };
 
@@ -106,16 +106,16 @@ struct SootOpticsSettings {
   Model model = Model::Fixed;
   // Fixed (FDS convention): extinction K = mass_extinction * rho, albedo and g as given,
   // optionally K ∝ lambda^-wavelength_exponent per band about 550 nm.
-  double wavelength_exponent = 0;     // -
+  double wavelength_exponent = 0;  // -
   // Mie (lognormal polydisperse spheres) and RDG-FA (fractal aggregates):
-  double n = 1.57, k = 0.56;          // -, complex refractive index m = n - i k
-  double particle_density = 1800;     // kg/m^3, soot material density
-  double median_diameter = 100e-9;    // m, Mie: geometric mean (count median) diameter
-  double geometric_std = 1.5;         // -, Mie: lognormal geometric standard deviation (>= 1)
-  double primary_diameter = 30e-9;    // m, RDG-FA: primary particle diameter
-  double primaries = 400;             // -, RDG-FA: number of primaries per aggregate
-  double fractal_dimension = 1.8;     // -, RDG-FA: D_f
-  double fractal_prefactor = 2.3;     // -, RDG-FA: k_f
+  double n = 1.57, k = 0.56;        // -, complex refractive index m = n - i k
+  double particle_density = 1800;   // kg/m^3, soot material density
+  double median_diameter = 100e-9;  // m, Mie: geometric mean (count median) diameter
+  double geometric_std = 1.5;       // -, Mie: lognormal geometric standard deviation (>= 1)
+  double primary_diameter = 30e-9;  // m, RDG-FA: primary particle diameter
+  double primaries = 400;           // -, RDG-FA: number of primaries per aggregate
+  double fractal_dimension = 1.8;   // -, RDG-FA: D_f
+  double fractal_prefactor = 2.3;   // -, RDG-FA: k_f
   SourceLocation where;
 };
 
@@ -129,16 +129,16 @@ struct MediumSettings {
   Type type = Type::None;
   Quantity quantity = Quantity::SootDensity;
   FdsQuantity fds_quantity = FdsQuantity::SootDensity;
-  double frame_step = 0;            // s, fds: every frame_step seconds instead of a list (0: off)
-  bool interpolate = false;         // fds: frames between output times interpolated linearly
-  double visibility_factor = 3;     // -, fds: C of S = C / K (FDS's VISIBILITY_FACTOR)
-  double value = 0;                 // kg/m^3 (soot) or 1/m (extinction), homogeneous
-  std::filesystem::path file;       // regular-grid field file (docs/file-formats.md)
-  std::vector<double> frames;       // s, which stored frames to use; empty = all
-  double mass_extinction = 8700;    // m^2/kg, K_m (FDS convention)
-  double albedo = 0.3;              // -, single-scattering albedo of soot
-  double asymmetry = 0.0;           // -, Henyey-Greenstein g
-  double temperature = 293.15;      // K, gas temperature (grey thermal mode, homogeneous)
+  double frame_step = 0;          // s, fds: every frame_step seconds instead of a list (0: off)
+  bool interpolate = false;       // fds: frames between output times interpolated linearly
+  double visibility_factor = 3;   // -, fds: C of S = C / K (FDS's VISIBILITY_FACTOR)
+  double value = 0;               // kg/m^3 (soot) or 1/m (extinction), homogeneous
+  std::filesystem::path file;     // regular-grid field file (docs/file-formats.md)
+  std::vector<double> frames;     // s, which stored frames to use; empty = all
+  double mass_extinction = 8700;  // m^2/kg, K_m (FDS convention)
+  double albedo = 0.3;            // -, single-scattering albedo of soot
+  double asymmetry = 0.0;         // -, Henyey-Greenstein g
+  double temperature = 293.15;    // K, gas temperature (grey thermal mode, homogeneous)
   SootOpticsSettings optics;
   SourceLocation where;
 };
@@ -146,16 +146,16 @@ struct MediumSettings {
 // [solver] (the choices are typed: core/solver_settings.h)
 struct SolverSettings {
   SolverMethod method = SolverMethod::Zone;  // zone | dom | montecarlo | none
-  BandMode bands = BandMode::Rgb;   // rgb | grey | spectral
-  int spectral_bands = 16;          // number of bands over 380..780 nm in spectral mode
-  double tolerance = 1e-6;          // -, relative residual of the transport solve
+  BandMode bands = BandMode::Rgb;            // rgb | grey | spectral
+  int spectral_bands = 16;                   // number of bands over 380..780 nm in spectral mode
+  double tolerance = 1e-6;                   // -, relative residual of the transport solve
   int max_iterations = 500;
-  QuadratureSpec quadrature;        // DOM angular set: S2..S16, T1..T20, FVM<a>x<b>, FDS<n>; default S8
+  QuadratureSpec quadrature;                  // DOM angular set: S2..S16, T1..T20, FVM<a>x<b>, FDS<n>; default S8
   DomScheme scheme = DomScheme::Exponential;  // DOM spatial scheme: step | exponential
-  int sh_order = 3;                 // DOM: SH order of the stored collided source (0..8)
+  int sh_order = 3;                           // DOM: SH order of the stored collided source (0..8)
   DomAcceleration acceleration = DomAcceleration::Gmres;  // DOM: gmres | none (plain source iteration)
-  int krylov_restart = 30;          // DOM: GMRES restart length
-  double zone_size = 0.5;           // m, target size of a gas zone
+  int krylov_restart = 30;                                // DOM: GMRES restart length
+  double zone_size = 0.5;                                 // m, target size of a gas zone
   int rays_per_zone = 2000;
   std::uint64_t seed = 1;
   SourceLocation where;
@@ -166,15 +166,15 @@ struct SolverSettings {
 // vent on the domain boundary an opening; rules give chosen obstructions (by OBST id) their
 // own material, on all faces or as a [[surface]] region on one face (e.g. a sign's face).
 struct FdsObstructionRule {
-  std::string obstruction;          // OBST id as in the .fds input / .smv
+  std::string obstruction;  // OBST id as in the .fds input / .smv
   std::string material;
-  std::string face;                 // "" (all faces: the obstruction's material) or -x +x -y +y -z +z
+  std::string face;  // "" (all faces: the obstruction's material) or -x +x -y +y -z +z
   SourceLocation where;
 };
 struct FdsSettings {
-  std::filesystem::path smv;        // the run's .smv; empty = no [fds] section
-  std::string material = "default"; // FDS walls (mesh bounds) and obstructions
-  std::string open_material;        // OPEN vents; "" = a built-in black opening "fds_open"
+  std::filesystem::path smv;         // the run's .smv; empty = no [fds] section
+  std::string material = "default";  // FDS walls (mesh bounds) and obstructions
+  std::string open_material;         // OPEN vents; "" = a built-in black opening "fds_open"
   std::vector<FdsObstructionRule> rules;
   SourceLocation where;
 };
@@ -185,18 +185,18 @@ struct Camera {
   std::string name;
   Type type = Type::Pinhole;
   glm::dvec3 position{0}, look_at{1, 0, 0}, up{0, 0, 1};
-  double fov = 60;                  // deg, vertical field of view (pinhole)
+  double fov = 60;  // deg, vertical field of view (pinhole)
   std::array<int, 2> resolution{640, 480};
   int samples_per_pixel = 4;
-  double exposure = 0;              // EV stops applied before tone mapping
+  double exposure = 0;  // EV stops applied before tone mapping
   SourceLocation where;
 };
 
 // [[sensor]]: illuminance grid on a rectangle, or one point.
 struct Sensor {
   std::string name;
-  glm::dvec3 lo{0}, hi{0};          // m, rectangle (one zero extent) or a point (lo == hi)
-  glm::dvec3 normal{0, 0, 1};       // -, the side whose illuminance is measured
+  glm::dvec3 lo{0}, hi{0};     // m, rectangle (one zero extent) or a point (lo == hi)
+  glm::dvec3 normal{0, 0, 1};  // -, the side whose illuminance is measured
   std::array<int, 2> resolution{1, 1};
   SourceLocation where;
 };
@@ -205,9 +205,9 @@ struct Sensor {
 struct OutputSettings {
   std::filesystem::path dir = "out";  // relative to the case folder unless -o is given
   bool exr = true, png = true, false_colour = true;
-  bool gif = false;                 // an animated GIF per camera over the frames (images/CAMERA.gif)
-  int gif_fps = 2;                  // frames per second of that animation
-  bool overwrite = false;           // rerunning into an existing output folder is explicit
+  bool gif = false;        // an animated GIF per camera over the frames (images/CAMERA.gif)
+  int gif_fps = 2;         // frames per second of that animation
+  bool overwrite = false;  // rerunning into an existing output folder is explicit
   SourceLocation where;
 };
 
@@ -218,21 +218,21 @@ struct ProjectionSettings {
   // the deterministic path is faster per view (docs/projection.md: the exact walks in tets a
   // shadow edge crosses cost more than the stochastic estimator on cases/corridor today).
   DirectGather direct = DirectGather::MonteCarlo;
-  int aa_pattern = 0;               // deterministic: the one sub-pixel pattern every pixel uses
-  int area_nodes = 4;               // deterministic: k x k nodes per area emitter for wall shading
-  int scatter_area_nodes = 2;       // deterministic: k x k nodes per area emitter for single scattering
-  double panel_angle = 0.1;         // rad, deterministic: widest equiangular Gauss-Legendre panel
-  int panel_order = 3;              // deterministic: Gauss-Legendre points per panel
+  int aa_pattern = 0;          // deterministic: the one sub-pixel pattern every pixel uses
+  int area_nodes = 4;          // deterministic: k x k nodes per area emitter for wall shading
+  int scatter_area_nodes = 2;  // deterministic: k x k nodes per area emitter for single scattering
+  double panel_angle = 0.1;    // rad, deterministic: widest equiangular Gauss-Legendre panel
+  int panel_order = 3;         // deterministic: Gauss-Legendre points per panel
   SourceLocation where;
 };
 
 struct Case {
-  std::filesystem::path file;       // the case file itself
-  std::filesystem::path folder;     // its folder: relative paths resolve against it
+  std::filesystem::path file;    // the case file itself
+  std::filesystem::path folder;  // its folder: relative paths resolve against it
   std::string title;
   MeshSettings mesh;
-  std::vector<Box> enclosures;      // [[enclosure]] boxes (their union is the air volume)
-  std::vector<Box> obstructions;    // [[obstruction]]
+  std::vector<Box> enclosures;    // [[enclosure]] boxes (their union is the air volume)
+  std::vector<Box> obstructions;  // [[obstruction]]
   std::vector<GeometryFile> geometry;
   std::vector<SurfaceRegion> surfaces;
   std::vector<Material> materials;
@@ -245,7 +245,7 @@ struct Case {
   OutputSettings output;
   ProjectionSettings projection;
 
-  int material_index(const std::string& name) const;  // -1 if absent
+  int material_index(const std::string& name) const;       // -1 if absent
   std::vector<std::filesystem::path> input_files() const;  // the case and every file it names
 };
 

@@ -101,8 +101,7 @@ std::string TableReader::required_string(const std::string& key) {
   return s;
 }
 
-std::string TableReader::choice(const std::string& key, const std::string& def,
-                                std::initializer_list<const char*> allowed) {
+std::string TableReader::choice(const std::string& key, const std::string& def, std::initializer_list<const char*> allowed) {
   const std::string s = string(key, def);
   for (const char* a : allowed)
     if (s == a) return s;

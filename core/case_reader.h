@@ -28,8 +28,8 @@ public:
   const toml::node* consume(const std::string& key) { return get(key); }
 
   double number(const std::string& key, double def);
-  double positive(const std::string& key, double def);       // > 0
-  double non_negative(const std::string& key, double def);   // >= 0
+  double positive(const std::string& key, double def);                        // > 0
+  double non_negative(const std::string& key, double def);                    // >= 0
   double in_range(const std::string& key, double def, double lo, double hi);  // lo <= v <= hi
   std::int64_t integer(const std::string& key, std::int64_t def, std::int64_t lo, std::int64_t hi);
   bool boolean(const std::string& key, bool def);
@@ -55,7 +55,7 @@ public:
   glm::dvec3 required_vec3(const std::string& key);
   glm::dvec3 rgb01(const std::string& key, glm::dvec3 def);  // number or [r,g,b], each in 0..1
   glm::dvec3 rgb_non_negative(const std::string& key, glm::dvec3 def);
-  std::vector<double> numbers(const std::string& key);       // empty if absent
+  std::vector<double> numbers(const std::string& key);                                           // empty if absent
   std::filesystem::path file_path(const std::string& key, const std::filesystem::path& folder);  // "" if absent
 
   // A sub-table; "" if absent is allowed via has().

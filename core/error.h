@@ -12,15 +12,15 @@
 namespace vst {
 
 enum class ErrorCategory {
-  CaseFile,   // case file syntax, unknown key, wrong type, value out of range
-  InputFile,  // a file the case names: missing, malformed, truncated, wrong format
-  Geometry,   // open or self-intersecting mesh, empty domain, failed boolean or meshing
-  Numerical,  // NaN/Inf, negative radiance, solver breakdown
-  Unconverged,  // a solve stopped short of its tolerance or energy balance (its result is written, marked so)
-  Io,         // cannot write an output
-  Usage,      // command line
+  CaseFile,        // case file syntax, unknown key, wrong type, value out of range
+  InputFile,       // a file the case names: missing, malformed, truncated, wrong format
+  Geometry,        // open or self-intersecting mesh, empty domain, failed boolean or meshing
+  Numerical,       // NaN/Inf, negative radiance, solver breakdown
+  Unconverged,     // a solve stopped short of its tolerance or energy balance (its result is written, marked so)
+  Io,              // cannot write an output
+  Usage,           // command line
   NotImplemented,  // a feature that is not there yet says so
-  Internal    // a broken invariant: a bug in VST
+  Internal         // a broken invariant: a bug in VST
 };
 
 const char* to_string(ErrorCategory c);
@@ -43,17 +43,16 @@ const char* exit_codes_help();
 // Where in the user's input an error lies. Every field is optional.
 struct SourceLocation {
   SourceLocation() = default;
-  SourceLocation(std::string file_, int line_ = 0, int column_ = 0, std::string key_ = {},
-                 std::int64_t byte_offset_ = -1)
+  SourceLocation(std::string file_, int line_ = 0, int column_ = 0, std::string key_ = {}, std::int64_t byte_offset_ = -1)
       : file(std::move(file_)), line(line_), column(column_), key(std::move(key_)), byte_offset(byte_offset_) {}
   static SourceLocation at_byte(std::string file_, std::int64_t offset) { return {std::move(file_), 0, 0, {}, offset}; }
 
   std::string file;
-  int line = 0;          // 1-based; 0 = unknown
-  int column = 0;        // 1-based; 0 = unknown
-  std::string key;       // dotted case-file key, e.g. "mesh.max_tet_volume"
+  int line = 0;                   // 1-based; 0 = unknown
+  int column = 0;                 // 1-based; 0 = unknown
+  std::string key;                // dotted case-file key, e.g. "mesh.max_tet_volume"
   std::int64_t byte_offset = -1;  // for binary files
-  std::string str() const;  // "file:line:column: key 'k'" or "file: byte 123"
+  std::string str() const;        // "file:line:column: key 'k'" or "file: byte 123"
   bool empty() const { return file.empty() && key.empty() && line == 0 && byte_offset < 0; }
 };
 

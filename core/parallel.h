@@ -62,9 +62,7 @@ public:
     if (skips(index)) return;
     try {
       std::forward<F>(body)();
-    } catch (...) {
-      record(index, std::current_exception());
-    }
+    } catch (...) { record(index, std::current_exception()); }
   }
   // Per-thread set-up inside a region (index kSetup).
   template <class F>

@@ -41,15 +41,25 @@ std::optional<int> whole_number(std::string_view s, std::size_t from, std::size_
 }  // namespace
 
 template <>
-std::span<const Spelling<SolverMethod>> spellings<SolverMethod>() { return kMethods; }
+std::span<const Spelling<SolverMethod>> spellings<SolverMethod>() {
+  return kMethods;
+}
 template <>
-std::span<const Spelling<BandMode>> spellings<BandMode>() { return kBands; }
+std::span<const Spelling<BandMode>> spellings<BandMode>() {
+  return kBands;
+}
 template <>
-std::span<const Spelling<DomScheme>> spellings<DomScheme>() { return kSchemes; }
+std::span<const Spelling<DomScheme>> spellings<DomScheme>() {
+  return kSchemes;
+}
 template <>
-std::span<const Spelling<DomAcceleration>> spellings<DomAcceleration>() { return kAccelerations; }
+std::span<const Spelling<DomAcceleration>> spellings<DomAcceleration>() {
+  return kAccelerations;
+}
 template <>
-std::span<const Spelling<DirectGather>> spellings<DirectGather>() { return kDirectGather; }
+std::span<const Spelling<DirectGather>> spellings<DirectGather>() {
+  return kDirectGather;
+}
 
 const char* to_string(SolverMethod m) { return name_in(kMethods, m); }
 const char* to_string(BandMode b) { return name_in(kBands, b); }
@@ -117,8 +127,8 @@ QuadratureSpec parse_quadrature(std::string_view name, const SourceLocation& whe
 std::string to_string(const QuadratureSpec& q) {
   using F = QuadratureSpec::Family;
   const char* prefix = q.family == F::LevelSymmetric ? "S"
-                       : q.family == F::Thurgood     ? "T"
-                       : q.family == F::Fds          ? "FDS"
+      : q.family == F::Thurgood                      ? "T"
+      : q.family == F::Fds                           ? "FDS"
                                                      : "FVM";
   // Reserved and appended piecewise: GCC 12 -O3 warns (-Wrestrict, a false positive) on
   // "S" + std::to_string(..) and on assigning a short literal.

@@ -16,10 +16,10 @@
 namespace vst {
 
 enum class SolverMethod { Zone, Dom, MonteCarlo, None };  // "zone", "dom", "montecarlo", "none"
-enum class BandMode { Rgb, Spectral, Grey };               // "rgb", "spectral", "grey"
-enum class DomScheme { Step, Exponential };                // "step", "exponential" (solver/dom/sweep.h)
-enum class DomAcceleration { Gmres, None };                // "gmres", "none" (plain source iteration)
-enum class DirectGather { Deterministic, MonteCarlo };       // [projection] direct: "deterministic", "montecarlo"
+enum class BandMode { Rgb, Spectral, Grey };              // "rgb", "spectral", "grey"
+enum class DomScheme { Step, Exponential };               // "step", "exponential" (solver/dom/sweep.h)
+enum class DomAcceleration { Gmres, None };               // "gmres", "none" (plain source iteration)
+enum class DirectGather { Deterministic, MonteCarlo };    // [projection] direct: "deterministic", "montecarlo"
 
 // The case-file spellings of an enum, one table per enum (solver_settings.cpp): the reader
 // parses with it and to_string prints with it, so each spelling is written down once.

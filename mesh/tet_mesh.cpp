@@ -20,8 +20,7 @@ std::array<std::int32_t, 3> TetMesh::tet_face(std::size_t t, int i) const {
   return {v[kFace[i][0]], v[kFace[i][1]], v[kFace[i][2]]};
 }
 
-static double signed_volume(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
-                            const glm::dvec3& d) {
+static double signed_volume(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d) {
   return glm::dot(b - a, glm::cross(c - a, d - a)) / 6.0;
 }
 
@@ -86,8 +85,8 @@ void fill_mesh_statistics(const TetMesh& m, MeshStatistics& s) {
     // Circumradius / shortest edge: the radius-edge ratio TetGen's -q bounds.
     const auto& q = m.tets[t];
     const glm::dvec3 a = m.points[q[0]], b = m.points[q[1]] - a, c = m.points[q[2]] - a, d3 = m.points[q[3]] - a;
-    const glm::dvec3 num = glm::dot(b, b) * glm::cross(c, d3) + glm::dot(c, c) * glm::cross(d3, b) +
-                           glm::dot(d3, d3) * glm::cross(b, c);
+    const glm::dvec3 num =
+        glm::dot(b, b) * glm::cross(c, d3) + glm::dot(c, c) * glm::cross(d3, b) + glm::dot(d3, d3) * glm::cross(b, c);
     const double den = 2.0 * glm::dot(b, glm::cross(c, d3));
     const double R = glm::length(num) / std::abs(den);
     double emin = 1e300;

@@ -49,11 +49,11 @@ struct TetMesh {
 // Quality and size figures reported in the log and stored in mesh.h5.
 struct MeshStatistics {
   std::size_t num_points = 0, num_tets = 0, num_boundary_faces = 0, num_patches = 0;
-  double fluid_volume_exact = 0;  // m^3, from the exact boundary surface
-  double tet_volume_sum = 0;      // m^3
-  double volume_rel_error = 0;    // |sum - exact| / exact
-  double boundary_area_exact = 0; // m^2
-  double boundary_area_sum = 0;   // m^2
+  double fluid_volume_exact = 0;   // m^3, from the exact boundary surface
+  double tet_volume_sum = 0;       // m^3
+  double volume_rel_error = 0;     // |sum - exact| / exact
+  double boundary_area_exact = 0;  // m^2
+  double boundary_area_sum = 0;    // m^2
   double area_rel_error = 0;
   double min_dihedral_deg = 0, max_dihedral_deg = 0;
   double max_radius_edge_ratio = 0;

@@ -83,8 +83,8 @@ ViewRay CameraModel::pixel_ray(int x, int y, glm::dvec2 u) const {
 }
 
 std::uint32_t CameraModel::pixel_pattern(int x, int y, std::uint64_t frame_seed) const {
-  return static_cast<std::uint32_t>(mix_seed(name_seed_, frame_seed, static_cast<std::uint64_t>(y),
-                                             static_cast<std::uint64_t>(x)));
+  return static_cast<std::uint32_t>(
+      mix_seed(name_seed_, frame_seed, static_cast<std::uint64_t>(y), static_cast<std::uint64_t>(x)));
 }
 
 double CameraModel::pixel_solid_angle(int x, int y) const {
@@ -92,8 +92,7 @@ double CameraModel::pixel_solid_angle(int x, int y) const {
   if (camera_.type == Camera::Type::Pinhole) {
     double x0 = (2.0 * x / W - 1.0) * tan_half_x_, x1 = (2.0 * (x + 1) / W - 1.0) * tan_half_x_;
     double y0 = (1.0 - 2.0 * (y + 1) / H) * tan_half_y_, y1 = (1.0 - 2.0 * y / H) * tan_half_y_;
-    return corner_solid_angle(x1, y1) - corner_solid_angle(x0, y1) - corner_solid_angle(x1, y0) +
-           corner_solid_angle(x0, y0);
+    return corner_solid_angle(x1, y1) - corner_solid_angle(x0, y1) - corner_solid_angle(x1, y0) + corner_solid_angle(x0, y0);
   }
   double z_top = std::sin(kPi * (0.5 - y / H)), z_bottom = std::sin(kPi * (0.5 - (y + 1) / H));
   return 2.0 * kPi / W * (z_top - z_bottom);

@@ -61,7 +61,7 @@ GatherSample Gatherer::trace(const glm::dvec3& origin, const glm::dvec3& dir, st
   GatherSample out;
   out.radiance = optics::BandSpectrum(nb);
   std::array<double, optics::kMaxBands> tau{};  // optical depth eye -> current point, per band
-  bool opaque = false;                           // every band past the cut-off
+  bool opaque = false;                          // every band past the cut-off
   std::int32_t last_tet = start_tet;
   std::uint32_t index = 0;
   std::vector<direct::PathSegment> path;  // the ray's tet pieces for the single-scatter estimator
@@ -96,16 +96,15 @@ GatherSample Gatherer::trace(const glm::dvec3& origin, const glm::dvec3& dir, st
     opaque = all_thick;
     return true;
   };
-  mesh::WalkResult w =
-      scene_.walker->walk(origin, dir, std::numeric_limits<double>::infinity(), start_tet, visit);
+  mesh::WalkResult w = scene_.walker->walk(origin, dir, std::numeric_limits<double>::infinity(), start_tet, visit);
   out.tet_steps = index;
   if (scatter && !path.empty()) {
     // One estimator call per ray: scatter_samples stratified equiangular distances per light over
     // the whole ray (Kulla & Fajardo 2012), O(samples x lights) shadow rays instead of one per
     // tet per light; its expectation is the per-segment sum it replaces.
     optics::BandSpectrum ls = scene_.view_direct
-                                  ? scene_.view_direct->in_scatter_path(origin, dir, path)
-                                  : scene_.direct->in_scatter_path(origin, dir, path, mix_seed(seed, ~std::uint64_t{1}));
+        ? scene_.view_direct->in_scatter_path(origin, dir, path)
+        : scene_.direct->in_scatter_path(origin, dir, path, mix_seed(seed, ~std::uint64_t{1}));
     for (int b = 0; b < nb; ++b) out.radiance[b] += ls[b];
   }
   out.end = w.end;

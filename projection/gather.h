@@ -52,23 +52,23 @@
 namespace vst::projection {
 
 struct GatherScene {
-  const mesh::TetWalker* walker = nullptr;      // required
-  const direct::MediumOptics* medium = nullptr; // required (vacuum allowed)
-  const SurfaceShading* surfaces = nullptr;     // required
-  const direct::DirectLight* direct = nullptr;  // null: no direct light (a scene without sources)
+  const mesh::TetWalker* walker = nullptr;       // required
+  const direct::MediumOptics* medium = nullptr;  // required (vacuum allowed)
+  const SurfaceShading* surfaces = nullptr;      // required
+  const direct::DirectLight* direct = nullptr;   // null: no direct light (a scene without sources)
   // Set: single scattering and wall irradiance by deterministic quadrature on the per-frame
   // light depth field (view_direct.h) instead of `direct`'s Monte Carlo; no seed is used.
   const direct::ViewDirect* view_direct = nullptr;
-  const solver::Solution* solution = nullptr;   // null or empty: direct light only
-  int solution_frame = -1;                      // frame of `solution` to use
+  const solver::Solution* solution = nullptr;  // null or empty: direct light only
+  int solution_frame = -1;                     // frame of `solution` to use
 };
 
 struct GatherSample {
-  optics::BandSpectrum radiance;   // band radiance reaching the eye (cd/m^2; grey W m^-2 sr^-1)
-  std::int32_t hit_patch = -1;     // patch where the ray ends (-1: walk did not reach a wall)
-  glm::dvec3 hit_point{0};         // m
-  double hit_distance = 0;         // m
-  std::uint32_t tet_steps = 0;     // segments walked
+  optics::BandSpectrum radiance;  // band radiance reaching the eye (cd/m^2; grey W m^-2 sr^-1)
+  std::int32_t hit_patch = -1;    // patch where the ray ends (-1: walk did not reach a wall)
+  glm::dvec3 hit_point{0};        // m
+  double hit_distance = 0;        // m
+  std::uint32_t tet_steps = 0;    // segments walked
   mesh::WalkEnd end = mesh::WalkEnd::Outside;
 };
 

@@ -7,7 +7,9 @@
 namespace vst::projection {
 
 BandImage::BandImage(int width, int height, int bands)
-    : width_(width), height_(height), bands_(bands),
+    : width_(width),
+      height_(height),
+      bands_(bands),
       values_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * static_cast<std::size_t>(bands), 0.0) {
   require(width >= 0 && height >= 0 && bands >= 1, "image size must be non-negative with at least one band");
 }

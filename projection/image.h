@@ -40,7 +40,7 @@ public:
 private:
   std::size_t index(int x, int y) const {
     return (static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x)) *
-           static_cast<std::size_t>(bands_);
+        static_cast<std::size_t>(bands_);
   }
   int width_ = 0, height_ = 0, bands_ = 0;
   std::vector<double> values_;
@@ -58,8 +58,8 @@ struct Raster {
 };
 
 struct ExrMetadata {
-  std::string camera;        // camera (or sensor) name
-  double frame_time = 0;     // s
+  std::string camera;     // camera (or sensor) name
+  double frame_time = 0;  // s
   int samples_per_pixel = 0;
   std::map<std::string, std::string> extra;  // further string attributes (vst:<key>)
 };

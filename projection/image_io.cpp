@@ -29,8 +29,7 @@ void write_exr(const std::filesystem::path& path, const BandImage& image, const 
   require(image.bands() == bands.size(), "EXR: band set does not match the image");
   const int nb = bands.size();
   std::vector<std::string> names;
-  if (bands.mode() == optics::BandSet::Mode::Rgb)
-    names = {"R", "G", "B"};
+  if (bands.mode() == optics::BandSet::Mode::Rgb) names = {"R", "G", "B"};
   else
     for (const optics::Band& b : bands.bands()) names.push_back(b.name);
   names.push_back("Y");

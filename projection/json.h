@@ -25,8 +25,16 @@ public:
   Json(std::string s) : v_(std::move(s)) {}
   Json(Array a) : v_(std::move(a)) {}
 
-  static Json object() { Json j; j.v_ = Object{}; return j; }
-  static Json array() { Json j; j.v_ = Array{}; return j; }
+  static Json object() {
+    Json j;
+    j.v_ = Object{};
+    return j;
+  }
+  static Json array() {
+    Json j;
+    j.v_ = Array{};
+    return j;
+  }
 
   // Object: appends (or replaces) key; returns *this for chaining.
   Json& set(const std::string& key, Json value);

@@ -121,9 +121,8 @@ Json sign_json(const SignVerdict& v, const FrameRef& f) {
       .set("jin", jin);
 }
 
-Json metrics_json(const Case& c, const optics::BandSet& bands, const std::string& solution,
-                  const MetricsRecords& records, const SignCriteria& criteria, const ProjectionReport& report,
-                  double setup_seconds) {
+Json metrics_json(const Case& c, const optics::BandSet& bands, const std::string& solution, const MetricsRecords& records,
+                  const SignCriteria& criteria, const ProjectionReport& report, double setup_seconds) {
   Json notes = Json::array();
   for (const std::string& n : report.notes) notes.push(n);
   return Json::object()

@@ -41,8 +41,7 @@ Json sign_json(const SignVerdict& v, const FrameRef& f);
 
 // The whole file. solution: "montecarlo", the solution's method or "none"; report: the notes,
 // totals and timings (total_seconds set); setup_seconds: the time before the first frame.
-Json metrics_json(const Case& c, const optics::BandSet& bands, const std::string& solution,
-                  const MetricsRecords& records, const SignCriteria& criteria, const ProjectionReport& report,
-                  double setup_seconds);
+Json metrics_json(const Case& c, const optics::BandSet& bands, const std::string& solution, const MetricsRecords& records,
+                  const SignCriteria& criteria, const ProjectionReport& report, double setup_seconds);
 
 }  // namespace vst::projection

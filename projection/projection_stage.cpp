@@ -63,7 +63,9 @@ public:
       std::error_code ec;
       fs::create_directories((out_ / rel).parent_path(), ec);
       fs::rename(dir_ / rel, out_ / rel, ec);
-      if (ec) throw Error(ErrorCategory::Io, "cannot move the finished output into place: " + ec.message(), {(out_ / rel).string()});
+      if (ec)
+        throw Error(ErrorCategory::Io, "cannot move the finished output into place: " + ec.message(),
+                    {(out_ / rel).string()});
       done.push_back(out_ / rel);
     }
     return done;
@@ -147,9 +149,10 @@ struct SharedScene {
       throw Error(ErrorCategory::NotImplemented, "this VST build has no Monte Carlo path tracer", c.solver.where);
 #endif
     if (reference) {
-      notes.push_back("Monte Carlo reference: images from the path tracer (all light paths), with their "
-                      "standard error in *_stderr.exr; sign verdicts left out (the reference renderer tracks "
-                      "no sign footprints); sensors hold direct light only");
+      notes.push_back(
+          "Monte Carlo reference: images from the path tracer (all light paths), with their "
+          "standard error in *_stderr.exr; sign verdicts left out (the reference renderer tracks "
+          "no sign footprints); sensors hold direct light only");
     } else if (!solution || solution->empty()) {
       notes.push_back("no solution: images hold direct light only");
     }
@@ -196,7 +199,8 @@ struct Outputs {
 // Monte Carlo reference). Built in place and never moved: the gatherer and tracer point into it.
 struct FrameScene {
   FrameScene(const Context& ctx, const FrameRef& f)
-      : frame(f), label(frame_label(f)),
+      : frame(f),
+        label(frame_label(f)),
         medium(direct::MediumOptics::from_mesh_file(ctx.file, f.index, ctx.c.medium, ctx.bands)) {
     if (!ctx.scene.lights.empty()) engine.emplace(ctx.scene.walker, medium, ctx.scene.lights, ctx.direct);
     GatherScene scene;
@@ -215,7 +219,7 @@ struct FrameScene {
                           direct::ViewDirectSettings{ctx.c.projection.panel_angle, ctx.c.projection.panel_order});
       scene.view_direct = &*view_direct;
       note = label + ": light depth for " + std::to_string(depth->nodes().size()) + " light nodes x " +
-             std::to_string(depth->num_vertices()) + " vertices in " + std::to_string(depth->seconds()) + " s";
+          std::to_string(depth->num_vertices()) + " vertices in " + std::to_string(depth->seconds()) + " s";
     }
     if (ctx.solution && !ctx.solution->empty()) {
       scene.solution = ctx.solution;
@@ -240,7 +244,7 @@ struct FrameScene {
   bool deterministic = false;                 // [projection] direct = "deterministic"
   std::optional<direct::LightDepth> depth;    // deterministic only
   std::optional<direct::ViewDirect> view_direct;
-  std::string note;                           // the light depth's size and time, for the report
+  std::string note;  // the light depth's size and time, for the report
   std::optional<Gatherer> gatherer;
 #if VST_HAVE_MONTECARLO
   std::optional<montecarlo::PathTracer> tracer;  // [solver] method = "montecarlo" only
@@ -357,7 +361,8 @@ void measure_one_sensor(const Context& ctx, const FrameScene& fs, const Sensor& 
   std::vector<double> flipped(r.illuminance.size());
   for (int j = 0; j < r.grid.n_v; ++j)
     for (int i = 0; i < r.grid.n_u; ++i)
-      flipped[static_cast<std::size_t>(r.grid.n_v - 1 - j) * r.grid.n_u + i] = r.illuminance[static_cast<std::size_t>(j) * r.grid.n_u + i];
+      flipped[static_cast<std::size_t>(r.grid.n_v - 1 - j) * r.grid.n_u + i] =
+          r.illuminance[static_cast<std::size_t>(j) * r.grid.n_u + i];
   const LogScale scale = log_scale_for(r.illuminance, 4);
   write_png(out.staging.path(fs::path("sensors") / (base + ".png")),
             false_colour(flipped, r.grid.n_u, r.grid.n_v, scale, ctx.bands.photometric() ? "lx" : "W/m2", magnify));
@@ -382,14 +387,14 @@ void finish(const Context& ctx, Clock::time_point t_start, double setup_seconds,
   out.report.total_seconds = since(t_start);
   const solver::Solution* solution = ctx.solution;
   const std::string method = ctx.scene.reference ? std::string("montecarlo")
-                             : solution && !solution->empty() ? solution->method()
-                                                              : std::string("none");
+      : solution && !solution->empty()           ? solution->method()
+                                                 : std::string("none");
   const Json metrics = metrics_json(ctx.c, ctx.bands, method, out.records, ctx.criteria, out.report, setup_seconds);
   const std::vector<CameraModel>& cameras = ctx.request.cameras;
   for (std::size_t ci = 0; ci < cameras.size() && ctx.c.output.gif; ++ci)
     if (!out.animation[ci].empty())
-      write_gif_animation(out.staging.path(fs::path("images") / (cameras[ci].settings().name + ".gif")),
-                          out.animation[ci], ctx.c.output.gif_fps);
+      write_gif_animation(out.staging.path(fs::path("images") / (cameras[ci].settings().name + ".gif")), out.animation[ci],
+                          ctx.c.output.gif_fps);
   if (!out.history.empty()) {
     write_text_atomically(out.staging.path("signs.csv"), sign_history_csv(out.history));
     write_text_atomically(out.staging.path("signs.svg"), sign_history_svg(out.history, ctx.criteria));

@@ -39,7 +39,7 @@ namespace vst::projection {
 struct ProjectionOptions {
   direct::DirectSettings direct;  // seed is replaced by [solver] seed
   SignCriteria criteria;
-  bool sensors = true;            // measure [[sensor]]s (the CLI turns this off with --camera)
+  bool sensors = true;  // measure [[sensor]]s (the CLI turns this off with --camera)
 };
 
 struct ProjectionReport {

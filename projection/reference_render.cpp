@@ -86,7 +86,7 @@ ReferenceImage render_reference(const CameraModel& camera, const montecarlo::Pat
                 tracer.sample_radiance(ray.origin, ray.dir, camera_tet, mix_seed(pattern, std::uint64_t(s), 0x70a7), local);
             acc.add(L, [&] {
               return "camera '" + camera.settings().name + "', pixel (" + std::to_string(x) + ", " + std::to_string(y) +
-                     "), " + options.frame_label + ", path " + std::to_string(s);
+                  "), " + options.frame_label + ", path " + std::to_string(s);
             });
           }
           const montecarlo::Estimate e = acc.estimate();

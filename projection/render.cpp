@@ -43,8 +43,10 @@ RenderResult render(const CameraModel& camera, const Gatherer& gatherer, std::in
               options.fixed_pattern ? *options.fixed_pattern : camera.pixel_pattern(x, y, options.frame_seed);
           double* value = out.image.pixel(x, y);
           for (int s = 0; s < spp; ++s) {
-            const ViewRay ray = camera.pixel_ray(x, y, cmj_sample(static_cast<std::uint32_t>(s), static_cast<std::uint32_t>(spp), pattern));
-            const GatherSample g = gatherer.trace(ray.origin, ray.dir, camera_tet, mix_seed(pattern, static_cast<std::uint64_t>(s), 0x5eed));
+            const ViewRay ray =
+                camera.pixel_ray(x, y, cmj_sample(static_cast<std::uint32_t>(s), static_cast<std::uint32_t>(spp), pattern));
+            const GatherSample g =
+                gatherer.trace(ray.origin, ray.dir, camera_tet, mix_seed(pattern, static_cast<std::uint64_t>(s), 0x5eed));
             ++rays;
             steps += g.tet_steps;
             if (g.hit_patch < 0) ++escaped;

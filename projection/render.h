@@ -23,9 +23,9 @@
 namespace vst::projection {
 
 struct RenderOptions {
-  std::uint64_t frame_seed = 0;     // mixes into every pixel's seed (the frame index)
-  std::string frame_label;          // for messages, e.g. "frame 0 (t = 0 s)"
-  std::vector<int> tracked_regions; // [[surface]] region indices to record coverage for
+  std::uint64_t frame_seed = 0;      // mixes into every pixel's seed (the frame index)
+  std::string frame_label;           // for messages, e.g. "frame 0 (t = 0 s)"
+  std::vector<int> tracked_regions;  // [[surface]] region indices to record coverage for
   // Set: every pixel uses this one sample pattern (a fixed CMJ pattern, the same sub-pixel
   // positions in every pixel and frame) instead of a pattern seeded per pixel and frame.
   std::optional<std::uint32_t> fixed_pattern;
@@ -41,8 +41,8 @@ struct RenderResult {
   BandImage image;
   std::vector<RegionCoverage> coverage;  // one per tracked region, in that order
   std::uint64_t rays = 0, tet_steps = 0;
-  std::uint64_t rays_escaped = 0;        // samples whose walk did not end on a wall
-  double seconds = 0;                    // wall time
+  std::uint64_t rays_escaped = 0;  // samples whose walk did not end on a wall
+  double seconds = 0;              // wall time
   int threads = 1;
 };
 

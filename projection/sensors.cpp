@@ -59,8 +59,7 @@ SensorGrid sensor_points(const Sensor& s) {
   g.n_v = s.resolution[1];
   g.points.reserve(static_cast<std::size_t>(g.n_u) * static_cast<std::size_t>(g.n_v));
   for (int j = 0; j < g.n_v; ++j)
-    for (int i = 0; i < g.n_u; ++i)
-      g.points.push_back(s.lo + ((i + 0.5) / g.n_u) * eu + ((j + 0.5) / g.n_v) * ev);
+    for (int i = 0; i < g.n_u; ++i) g.points.push_back(s.lo + ((i + 0.5) / g.n_u) * eu + ((j + 0.5) / g.n_v) * ev);
   return g;
 }
 
@@ -121,9 +120,9 @@ std::string sensor_csv(const Sensor& sensor, const SensorResult& r, const optics
   const bool photometric = bands.photometric();
   std::ostringstream o;
   o << "# vst sensor '" << sensor.name << "', " << frame_label << "\n";
-  o << "# direct " << (photometric ? "illuminance E in lx (lm/m^2)" : "irradiance E in W/m^2")
-    << " on the plane of normal (" << number(r.grid.normal.x) << ", " << number(r.grid.normal.y) << ", "
-    << number(r.grid.normal.z) << "); x, y, z in m; nan = point outside the fluid\n";
+  o << "# direct " << (photometric ? "illuminance E in lx (lm/m^2)" : "irradiance E in W/m^2") << " on the plane of normal ("
+    << number(r.grid.normal.x) << ", " << number(r.grid.normal.y) << ", " << number(r.grid.normal.z)
+    << "); x, y, z in m; nan = point outside the fluid\n";
   o << "# grid " << r.grid.n_u << " x " << r.grid.n_v << " (u fastest)\n";
   o << (photometric ? "x,y,z,E_lux\n" : "x,y,z,E_W_m2\n");
   for (std::size_t i = 0; i < r.grid.points.size(); ++i) {

@@ -20,7 +20,11 @@ std::string num(double v) {
 
 std::string escape(const std::string& s) {
   std::string o;
-  for (char c : s) o += c == '<' ? std::string("&lt;") : c == '>' ? std::string("&gt;") : c == '&' ? std::string("&amp;") : std::string(1, c);
+  for (char c : s)
+    o += c == '<'  ? std::string("&lt;")
+        : c == '>' ? std::string("&gt;")
+        : c == '&' ? std::string("&amp;")
+                   : std::string(1, c);
   return o;
 }
 
@@ -77,7 +81,10 @@ std::string sign_history_svg(const std::vector<SignHistoryRow>& rows, const Sign
     s << "\"/>\n";
     for (const auto* r : pts)
       s << "<circle cx=\"" << X(r->time) << "\" cy=\"" << Yc(r->verdict.contrast) << "\" r=\"4\" fill=\""
-        << (r->verdict.legible ? "green" : r->verdict.visible ? "orange" : "red") << "\"/>\n";
+        << (r->verdict.legible       ? "green"
+                : r->verdict.visible ? "orange"
+                                     : "red")
+        << "\"/>\n";
     // Lower plot: distances (m), 0 .. max.
     double d_hi = 1;
     for (const auto* r : pts)

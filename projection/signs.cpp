@@ -29,7 +29,8 @@ std::vector<SignInfo> find_signs(const Case& c, const SurfaceShading& surfaces, 
     for (std::size_t p = 0; p < mesh.patches.size(); ++p)
       if (mesh.patches[p].region == static_cast<int>(r)) {
         present = true;
-        if (surfaces.patch(static_cast<std::int32_t>(p)).emission) emission = surfaces.patch(static_cast<std::int32_t>(p)).emission;
+        if (surfaces.patch(static_cast<std::int32_t>(p)).emission)
+          emission = surfaces.patch(static_cast<std::int32_t>(p)).emission;
       }
     if (!present) continue;
     SignInfo s;
@@ -141,11 +142,13 @@ SignVerdict sign_verdict(const SignInfo& sign, const CameraModel& camera, const 
   const int w = v.ring_width;
   // Summed-area table of the footprint: the count in any square in O(1).
   std::vector<std::uint32_t> sat(static_cast<std::size_t>(W + 1) * static_cast<std::size_t>(H + 1), 0);
-  auto at = [&](int x, int y) -> std::uint32_t& { return sat[static_cast<std::size_t>(y) * static_cast<std::size_t>(W + 1) + static_cast<std::size_t>(x)]; };
+  auto at = [&](int x, int y) -> std::uint32_t& {
+    return sat[static_cast<std::size_t>(y) * static_cast<std::size_t>(W + 1) + static_cast<std::size_t>(x)];
+  };
   for (int y = 0; y < H; ++y)
     for (int x = 0; x < W; ++x)
       at(x + 1, y + 1) = at(x, y + 1) + at(x + 1, y) - at(x, y) +
-                         (cov.hits[static_cast<std::size_t>(y) * static_cast<std::size_t>(W) + static_cast<std::size_t>(x)] > 0 ? 1u : 0u);
+          (cov.hits[static_cast<std::size_t>(y) * static_cast<std::size_t>(W) + static_cast<std::size_t>(x)] > 0 ? 1u : 0u);
   std::vector<std::uint8_t> ring(n, 0);
   for (int y = std::max(0, y0 - w); y <= std::min(H - 1, y1 + w); ++y)
     for (int x = std::max(0, x0 - w); x <= std::min(W - 1, x1 + w); ++x) {

@@ -53,31 +53,31 @@ struct SignCriteria {
   // FDS's own VISIBILITY output at the observer, S = min(S_max, C / K_local), K_local the
   // extinction where the eye is (FDS User's Guide, "Visibility and Obscuration"); shown beside
   // each verdict so the user sees where the point rule and the rendered view disagree.
-  double fds_visibility_factor = 3.0; // -, FDS VISIBILITY_FACTOR ([medium] visibility_factor)
-  double fds_max_visibility = 30.0;   // m, FDS MAXIMUM_VISIBILITY
+  double fds_visibility_factor = 3.0;  // -, FDS VISIBILITY_FACTOR ([medium] visibility_factor)
+  double fds_max_visibility = 30.0;    // m, FDS MAXIMUM_VISIBILITY
 };
 
 struct SignInfo {
   int region = -1;
   std::string name;
-  glm::dvec3 centre{0};     // m
-  bool emitting = false;    // material luminance > 0
-  bool textured = false;    // emission has a texture with two parts
-  double split = 0;         // cd/m^2: emitted luminance separating safety and contrast colour
+  glm::dvec3 centre{0};   // m
+  bool emitting = false;  // material luminance > 0
+  bool textured = false;  // emission has a texture with two parts
+  double split = 0;       // cd/m^2: emitted luminance separating safety and contrast colour
 };
 
 // The signs of a case ([[surface]] regions with a luminous or textured material).
 std::vector<SignInfo> find_signs(const Case& c, const SurfaceShading& surfaces, const mesh::TetMesh& mesh);
 
 struct JinEstimate {
-  double k_mean = 0;        // 1/m, luminance-weighted path-averaged extinction
-  double c = 0;             // -, 8 or 3
-  double s = 0;             // m, C / K_mean (infinity in clear air)
-  double distance = 0;      // m, eye to sign centre
-  bool within = false;      // distance <= S
+  double k_mean = 0;    // 1/m, luminance-weighted path-averaged extinction
+  double c = 0;         // -, 8 or 3
+  double s = 0;         // m, C / K_mean (infinity in clear air)
+  double distance = 0;  // m, eye to sign centre
+  bool within = false;  // distance <= S
   bool line_of_sight_clear = true;
-  double k_local = 0;       // 1/m, luminance-weighted extinction of the tet holding the eye
-  double s_fds = 0;         // m, FDS's VISIBILITY at the eye: min(S_max, C_fds / k_local)
+  double k_local = 0;  // 1/m, luminance-weighted extinction of the tet holding the eye
+  double s_fds = 0;    // m, FDS's VISIBILITY at the eye: min(S_max, C_fds / k_local)
 };
 
 JinEstimate jin_estimate(const SignInfo& sign, const glm::dvec3& eye, std::int32_t eye_tet, const mesh::TetWalker& walker,
@@ -87,9 +87,9 @@ struct SignVerdict {
   std::string sign, camera;
   bool in_view = false;
   std::size_t face_pixels = 0, footprint_pixels = 0, surround_pixels = 0;
-  int ring_width = 0;  // px
+  int ring_width = 0;                                               // px
   double l_face = 0, l_safety = 0, l_contrast = 0, l_surround = 0;  // cd/m^2
-  double contrast = 0, internal_contrast = 0, ratio = 0;           // - (NaN when undefined)
+  double contrast = 0, internal_contrast = 0, ratio = 0;            // - (NaN when undefined)
   bool visible = false, legible = false;
   JinEstimate jin;
 };

@@ -31,12 +31,12 @@ struct PatchShading {
   int material = -1;  // index into the case's materials
   int region = -1;    // index into the case's [[surface]] regions, or -1
   bool open = false;
-  optics::BandSpectrum reflectance;   // -, per band
-  optics::BandSpectrum open_radiance; // band radiance of an opening
-  optics::BandSpectrum thermal;       // grey mode: emissivity B(T); otherwise zero
+  optics::BandSpectrum reflectance;                   // -, per band
+  optics::BandSpectrum open_radiance;                 // band radiance of an opening
+  optics::BandSpectrum thermal;                       // grey mode: emissivity B(T); otherwise zero
   const lights::SurfaceEmission* emission = nullptr;  // photometric emission, or null
   bool has_frame = false;
-  lights::RectangleFrame frame;       // region frame for texture coordinates
+  lights::RectangleFrame frame;  // region frame for texture coordinates
 };
 
 class SurfaceShading {

@@ -8,8 +8,8 @@
 
 namespace vst::solver {
 
-Solution::Solution(int num_bands, std::size_t num_patches, std::size_t num_tets, int sh_order,
-                   std::vector<double> times, std::string method)
+Solution::Solution(int num_bands, std::size_t num_patches, std::size_t num_tets, int sh_order, std::vector<double> times,
+                   std::string method)
     : bands_(num_bands), order_(sh_order), patches_(num_patches), tets_(num_tets), method_(std::move(method)) {
   require(num_bands > 0 && sh_order >= 0 && sh_order <= 16, "Solution: bands > 0 and 0 <= sh_order <= 16");
   const std::size_t nb = std::size_t(num_bands), k = std::size_t(sh_coefficients());
@@ -51,12 +51,11 @@ void Solution::validate() const {
   const std::size_t nb = std::size_t(bands_), k = std::size_t(sh_coefficients());
   for (const FrameSolution& f : frames) {
     require(f.patch_radiance.size() == patches_ * nb && f.patch_irradiance.size() == patches_ * nb &&
-                f.tet_source.size() == tets_ * nb * k &&
-                f.tet_fluence.size() == tets_ * nb && f.tet_flux.size() == tets_ * nb * 3,
+                f.tet_source.size() == tets_ * nb * k && f.tet_fluence.size() == tets_ * nb &&
+                f.tet_flux.size() == tets_ * nb * 3,
             "Solution: a frame's arrays do not match its sizes");
     for (const auto* v : {&f.patch_radiance, &f.patch_irradiance, &f.tet_source, &f.tet_fluence, &f.tet_flux})
-      require(std::all_of(v->begin(), v->end(), [](double x) { return std::isfinite(x); }),
-              "Solution: non-finite value");
+      require(std::all_of(v->begin(), v->end(), [](double x) { return std::isfinite(x); }), "Solution: non-finite value");
   }
 }
 

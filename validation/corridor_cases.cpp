@@ -106,8 +106,7 @@ Reference reference_image(const Case& c, const ValidationScene& scene) {
 Evaluation corridor_cross_method_image(const Case& case_in) {
   const Case c = small_view(case_in);
   if (c.solver.method != SolverMethod::Zone && c.solver.method != SolverMethod::Dom)
-    throw Error(ErrorCategory::CaseFile, "corridor_cross_method_image compares solver.method = zone or dom",
-                c.solver.where);
+    throw Error(ErrorCategory::CaseFile, "corridor_cross_method_image compares solver.method = zone or dom", c.solver.where);
   const ValidationScene scene(c);
 
   // 1. The object-space solution of the method (collided field + direct parts, as stored).
@@ -164,8 +163,8 @@ Evaluation corridor_cross_method_image(const Case& case_in) {
                 "est. %.3g, MC noise %.3g; solve %.1f s, projection %.2f s; MC %.1f s (%llu paths), MC to the "
                 "solver's per-pixel error ~%.0f s = %.0fx the projection; %zu tets",
                 to_string(c.solver.method), c.medium.albedo, c.medium.asymmetry, rmse, sigma, solver_error, error_px,
-                sigma_px, solve_seconds, img.seconds, ref.seconds, static_cast<unsigned long long>(ref.paths), mc_equal_seconds,
-                mc_equal_seconds / std::max(img.seconds, 1e-9), scene.file.mesh.num_tets());
+                sigma_px, solve_seconds, img.seconds, ref.seconds, static_cast<unsigned long long>(ref.paths),
+                mc_equal_seconds, mc_equal_seconds / std::max(img.seconds, 1e-9), scene.file.mesh.num_tets());
   ev.note = note;
   return ev;
 }

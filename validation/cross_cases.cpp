@@ -47,7 +47,8 @@ Evaluation cross_method_walls(const Case& c) {
   const auto dom = dom::solve_dom(fp.problem, dom::dom_settings(c.solver));
   montecarlo::PathTracerSettings ms;
   ms.collided_only = true;  // the solvers' collided field (single scattering included)
-  const montecarlo::PathTracer tracer(fp.walker, fp.medium, fp.lights, montecarlo::SurfaceProperties::from_problem(fp.problem), ms);
+  const montecarlo::PathTracer tracer(fp.walker, fp.medium, fp.lights,
+                                      montecarlo::SurfaceProperties::from_problem(fp.problem), ms);
   const int samples = 4000;
   const auto mc = tracer.all_patch_irradiance(samples, c.solver.seed);
   std::vector<double> mc_mean, mc_var;

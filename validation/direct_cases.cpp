@@ -61,10 +61,10 @@ Evaluation sensor_point_light(const Case& c) {
 
 }  // namespace
 
-Evaluation view_emitting_wall(const Case& c);   // projection_cases.cpp
-Evaluation view_single_scatter(const Case& c);  // projection_cases.cpp
+Evaluation view_emitting_wall(const Case& c);                // projection_cases.cpp
+Evaluation view_single_scatter(const Case& c);               // projection_cases.cpp
 Evaluation zone_view_factor_eval(const Case& c);             // zone_cases.cpp
-Evaluation zone_coaxial_disks_eval(const Case& c);          // zone_cases.cpp
+Evaluation zone_coaxial_disks_eval(const Case& c);           // zone_cases.cpp
 Evaluation zone_fds_radiation_box_eval(const Case& c);       // zone_cases.cpp
 Evaluation zone_isothermal_enclosure_eval(const Case& c);    // zone_cases.cpp
 Evaluation zone_black_cube_centre_flux_eval(const Case& c);  // zone_cases.cpp
@@ -77,26 +77,26 @@ Evaluation corridor_cross_method_image(const Case& c);       // corridor_cases.c
 
 const std::map<std::string, Evaluator>& evaluators() {
   static const std::map<std::string, Evaluator> registry = {
-      {"sensor_point_light", sensor_point_light},
-      {"view_emitting_wall", view_emitting_wall},
-      {"view_single_scatter", view_single_scatter},
+    {"sensor_point_light", sensor_point_light},
+    {"view_emitting_wall", view_emitting_wall},
+    {"view_single_scatter", view_single_scatter},
 // Build trees made with -DVST_SKIP_METHODS leave a method's cases out (solver/CMakeLists.txt).
 #if !VST_SKIP_ZONE
-      {"zone_view_factor", zone_view_factor_eval},
-      {"zone_coaxial_disks", zone_coaxial_disks_eval},
-      {"zone_fds_radiation_box", zone_fds_radiation_box_eval},
-      {"zone_isothermal_enclosure", zone_isothermal_enclosure_eval},
-      {"zone_black_cube_centre_flux", zone_black_cube_centre_flux_eval},
+    {"zone_view_factor", zone_view_factor_eval},
+    {"zone_coaxial_disks", zone_coaxial_disks_eval},
+    {"zone_fds_radiation_box", zone_fds_radiation_box_eval},
+    {"zone_isothermal_enclosure", zone_isothermal_enclosure_eval},
+    {"zone_black_cube_centre_flux", zone_black_cube_centre_flux_eval},
 #endif
 #if !VST_SKIP_DOM
-      {"dom_plane_layer", dom_plane_layer_eval},
-      {"dom_black_box_gas", dom_black_box_gas_eval},
-      {"dom_radiation_box", dom_radiation_box_eval},
+    {"dom_plane_layer", dom_plane_layer_eval},
+    {"dom_black_box_gas", dom_black_box_gas_eval},
+    {"dom_radiation_box", dom_radiation_box_eval},
 #endif
 #if !VST_SKIP_ZONE && !VST_SKIP_DOM && !VST_SKIP_MONTECARLO
-      {"cross_method_walls", cross_method_walls},
-      {"dom_ray_effect", dom_ray_effect_eval},
-      {"corridor_cross_method_image", corridor_cross_method_image},
+    {"cross_method_walls", cross_method_walls},
+    {"dom_ray_effect", dom_ray_effect_eval},
+    {"corridor_cross_method_image", corridor_cross_method_image},
 #endif
   };
   return registry;

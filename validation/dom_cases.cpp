@@ -176,7 +176,8 @@ Evaluation dom_black_box_gas(const Case& c) {
 double corner_factor(double a, double b, double c) {
   const double A = a / c, B = b / c;
   return (A / std::sqrt(1 + A * A) * std::atan(B / std::sqrt(1 + A * A)) +
-          B / std::sqrt(1 + B * B) * std::atan(A / std::sqrt(1 + B * B))) / (2 * kPi);
+          B / std::sqrt(1 + B * B) * std::atan(A / std::sqrt(1 + B * B))) /
+      (2 * kPi);
 }
 
 // FDS radiation_box: vacuum cube, hot black wall "hot_wall", others black at ~0 K. Flux of each
@@ -237,7 +238,8 @@ RayEffect compare_ray_effect(const Case& c, int samples) {
   const mesh::TetMesh& m = file.mesh;
   const transport::TransportProblem& p = fp.problem;
   if (p.num_bands != 1 || !fp.direct)
-    throw Error(ErrorCategory::CaseFile, "the ray-effect comparison needs one band and an emitting [[surface]]", {c.file.string()});
+    throw Error(ErrorCategory::CaseFile, "the ray-effect comparison needs one band and an emitting [[surface]]",
+                {c.file.string()});
   const dom::DomSettings s = dom::dom_settings(c.solver);
   const auto split = dom::solve_dom(p, s);
 
@@ -285,9 +287,9 @@ RayEffect compare_ray_effect(const Case& c, int samples) {
     return -1L;
   };
   char buf[200];
-  std::snprintf(buf, sizeof buf, "%zu tets, %ld angles, sweeps %ld split / %ld no split, balance %.1e / %.1e",
-                m.num_tets(), metric(split, "angles"), metric(split, "sweeps"), metric(no_split, "sweeps"),
-                split.balance.rel_error, no_split.balance.rel_error);
+  std::snprintf(buf, sizeof buf, "%zu tets, %ld angles, sweeps %ld split / %ld no split, balance %.1e / %.1e", m.num_tets(),
+                metric(split, "angles"), metric(split, "sweeps"), metric(no_split, "sweeps"), split.balance.rel_error,
+                no_split.balance.rel_error);
   r.note = buf;
   return r;
 }

@@ -100,12 +100,9 @@ void region_statistics(const mesh::TetMesh& m, FrameReport& r, const std::vector
       const glm::dvec3 c = m.tet_centroid(t);
       const double V = m.tet_volume(t), gf = r.fields.G_fds[t], gv = res.G[t];
       all.add(V, gf, gv);
-      if (in_plume(c))
-        plume.add(V, gf, gv);
-      else if (layer && c.z > r.layer_height)
-        upper.add(V, gf, gv);
-      else
-        lower.add(V, gf, gv);
+      if (in_plume(c)) plume.add(V, gf, gv);
+      else if (layer && c.z > r.layer_height) upper.add(V, gf, gv);
+      else lower.add(V, gf, gv);
     }
     r.gas.push_back(plume.stats("plume", methods[mi]));
     r.gas.push_back(upper.stats("upper layer", methods[mi]));
@@ -116,12 +113,9 @@ void region_statistics(const mesh::TetMesh& m, FrameReport& r, const std::vector
       const mesh::Patch& mp = m.patches[p];
       const double A = mp.area, qf = r.fields.q_inc_fds[p], qv = res.q_inc[p];
       walls.add(A, qf, qv);
-      if (mp.normal.z > 0.9)
-        ceiling.add(A, qf, qv);  // normals point out of the fluid: +z is a ceiling
-      else if (mp.normal.z < -0.9)
-        floor.add(A, qf, qv);
-      else
-        sides.add(A, qf, qv);
+      if (mp.normal.z > 0.9) ceiling.add(A, qf, qv);  // normals point out of the fluid: +z is a ceiling
+      else if (mp.normal.z < -0.9) floor.add(A, qf, qv);
+      else sides.add(A, qf, qv);
     }
     r.walls.push_back(walls.stats("walls", methods[mi]));
     r.walls.push_back(ceiling.stats("ceilings", methods[mi]));
@@ -140,7 +134,8 @@ CompareResult run_compare(const Case& c, const CompareOptions& o) {
   if (o.methods.empty()) throw Error(ErrorCategory::Usage, "no method given (--methods zone,dom,dom_fds)");
   for (const std::string& m : o.methods)
     if (!known_method(m))
-      throw Error(ErrorCategory::Usage, "unknown method '" + m + "': expected zone, dom or dom_fds, each optionally with _fc");
+      throw Error(ErrorCategory::Usage,
+                  "unknown method '" + m + "': expected zone, dom or dom_fds, each optionally with _fc");
   CompareResult r;
   r.methods = o.methods;
   auto t0 = std::chrono::steady_clock::now();
@@ -151,8 +146,8 @@ CompareResult run_compare(const Case& c, const CompareOptions& o) {
   r.file = mesh::build_mesh(c);
   r.seconds_mesh = seconds_since(t0);
   const mesh::TetMesh& m = r.file.mesh;
-  spdlog::info("compare: {} tets, {} patches; FDS {}x{}x{} cells, {} frames", m.num_tets(), m.patches.size(),
-               r.fds.nx(), r.fds.ny(), r.fds.nz(), r.fds.times.size());
+  spdlog::info("compare: {} tets, {} patches; FDS {}x{}x{} cells, {} frames", m.num_tets(), m.patches.size(), r.fds.nx(),
+               r.fds.ny(), r.fds.nz(), r.fds.times.size());
   const TetSamples samples = sample_tets(r.fds, m);
   r.faces = match_boundary_faces(r.fds, m);
   const mesh::TetWalker walker(m);
@@ -160,10 +155,10 @@ CompareResult run_compare(const Case& c, const CompareOptions& o) {
   for (std::size_t f = 0; f < r.fds.times.size(); ++f)
     if (o.frame < 0 || std::abs(r.fds.times[f] - o.frame) <= 0.05) frames.push_back(f);
   if (frames.empty())
-    throw Error(ErrorCategory::Usage, "no FDS slice frame within 0.05 s of " + std::to_string(o.frame) + " s (the run has " +
-                                          std::to_string(r.fds.times.size()) + " frames from " +
-                                          std::to_string(r.fds.times.front()) + " to " +
-                                          std::to_string(r.fds.times.back()) + " s)");
+    throw Error(ErrorCategory::Usage,
+                "no FDS slice frame within 0.05 s of " + std::to_string(o.frame) + " s (the run has " +
+                    std::to_string(r.fds.times.size()) + " frames from " + std::to_string(r.fds.times.front()) + " to " +
+                    std::to_string(r.fds.times.back()) + " s)");
   const std::int32_t devc_tet = walker.locate(r.fds.devc_point);
   const auto devc_cell = r.fds.cell_of(r.fds.devc_point);
   const DevcSeries* dG = r.fds.find_devc("G_X205");

@@ -48,9 +48,9 @@ struct FrameReport {
   FrameFields fields;
   std::vector<MethodResult> results;
   std::vector<RegionStats> gas, walls;
-  double devc_G = 0, devc_kappa = 0, devc_T = 0;   // the DEVC 1 s averages nearest this time
-  double cell_G = 0;                               // FDS's slice value in the device's cell
-  std::vector<double> method_G_at_devc;            // per method: G of the tet holding the point
+  double devc_G = 0, devc_kappa = 0, devc_T = 0;  // the DEVC 1 s averages nearest this time
+  double cell_G = 0;                              // FDS's slice value in the device's cell
+  std::vector<double> method_G_at_devc;           // per method: G of the tet holding the point
 };
 
 struct CompareResult {

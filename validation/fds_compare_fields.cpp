@@ -32,8 +32,8 @@ const fds::SliceEntry& find_slice(const fds::SmvCase& smv, const std::string& la
   for (const fds::SliceEntry& e : smv.slices)
     if (e.cell_centred && e.is_3d() && upper_trim(e.label) == label) return e;
   throw Error(ErrorCategory::InputFile,
-              "the run has no 3D cell-centred slice of " + label +
-                  " (&SLCF XB=<the mesh>, QUANTITY='" + label + "', CELL_CENTERED=.TRUE.): `vst compare` needs it",
+              "the run has no 3D cell-centred slice of " + label + " (&SLCF XB=<the mesh>, QUANTITY='" + label +
+                  "', CELL_CENTERED=.TRUE.): `vst compare` needs it",
               {smv.path});
 }
 
@@ -47,8 +47,7 @@ const fds::BoundaryEntry& find_boundary(const fds::SmvCase& smv, const std::stri
 
 // Cell-centred 3D slice -> [frame][cell] without the ghost layer (README "Slice file": array
 // index 0 is the ghost cell, index i is FDS cell i), scaled and offset.
-std::vector<std::vector<double>> slice_cells(const fds::SliceFile& s, const fds::Mesh& m, double scale,
-                                             double offset) {
+std::vector<std::vector<double>> slice_cells(const fds::SliceFile& s, const fds::Mesh& m, double scale, double offset) {
   if (s.ijk != std::array<int, 6>{0, m.ibar, 0, m.jbar, 0, m.kbar})
     throw Error(ErrorCategory::InputFile, "the 3D slice does not cover the whole mesh (ijk must be 0 IBAR 0 JBAR 0 KBAR)",
                 {s.path});
@@ -147,7 +146,7 @@ void read_log(const std::string& smv_path, FdsRadiation& f) {
 
 double cell_volume(const FdsRadiation& f, int i, int j, int k) {
   return (f.x[std::size_t(i) + 1] - f.x[std::size_t(i)]) * (f.y[std::size_t(j) + 1] - f.y[std::size_t(j)]) *
-         (f.z[std::size_t(k) + 1] - f.z[std::size_t(k)]);
+      (f.z[std::size_t(k) + 1] - f.z[std::size_t(k)]);
 }
 
 void read_hrrpuv(const fds::SmvCase& smv, FdsRadiation& f) {
@@ -170,8 +169,8 @@ void read_hrrpuv(const fds::SmvCase& smv, FdsRadiation& f) {
           double sum = 0;
           for (int n = 0; n < 8; ++n) {
             const std::size_t node = std::size_t(i + (n & 1)) +
-                                     std::size_t(f.nx() + 1) * (std::size_t(j + ((n >> 1) & 1)) +
-                                                                std::size_t(f.ny() + 1) * std::size_t(k + ((n >> 2) & 1)));
+                std::size_t(f.nx() + 1) *
+                    (std::size_t(j + ((n >> 1) & 1)) + std::size_t(f.ny() + 1) * std::size_t(k + ((n >> 2) & 1)));
             if (b[node] > 0) sum += (b[node] + 0.5) / 254.0 * 1200e3;
           }
           q[c] = sum / 8;
@@ -237,10 +236,10 @@ const DevcSeries* find_series(const std::vector<DevcSeries>& v, const std::strin
 
 FdsRadiation load_fds_radiation(const fds::SmvCase& smv) {
   if (smv.meshes.size() != 1)
-    throw Error(ErrorCategory::NotImplemented,
-                "`vst compare` reads single-mesh FDS runs only; this one has " + std::to_string(smv.meshes.size()) +
-                    " meshes",
-                {smv.path});
+    throw Error(
+        ErrorCategory::NotImplemented,
+        "`vst compare` reads single-mesh FDS runs only; this one has " + std::to_string(smv.meshes.size()) + " meshes",
+        {smv.path});
   const fds::Mesh& m = smv.meshes.front();
   FdsRadiation f;
   f.smv_path = smv.path;
@@ -251,8 +250,9 @@ FdsRadiation load_fds_radiation(const fds::SmvCase& smv) {
   const fds::SliceFile K = fds::read_slice_file(find_slice(smv, "ABSORPTION COEFFICIENT").file);
   const fds::SliceFile G = fds::read_slice_file(find_slice(smv, "INTEGRATED INTENSITY").file);
   if (T.times.size() != K.times.size() || T.times.size() != G.times.size())
-    throw Error(ErrorCategory::InputFile, "the TEMPERATURE, ABSORPTION COEFFICIENT and INTEGRATED INTENSITY slices have "
-                                          "different frame counts",
+    throw Error(ErrorCategory::InputFile,
+                "the TEMPERATURE, ABSORPTION COEFFICIENT and INTEGRATED INTENSITY slices have "
+                "different frame counts",
                 {smv.path});
   for (std::size_t i = 0; i < T.times.size(); ++i)
     if (std::abs(T.times[i] - K.times[i]) > 1e-3 || std::abs(T.times[i] - G.times[i]) > 1e-3)
@@ -301,13 +301,11 @@ std::array<glm::dvec3, kSamplesPerTet> tet_sample_points(const mesh::TetMesh& m,
   };
   const auto& v = m.tets[t];
   std::vector<Tet> level1, level2;
-  split({m.points[std::size_t(v[0])], m.points[std::size_t(v[1])], m.points[std::size_t(v[2])],
-         m.points[std::size_t(v[3])]},
+  split({m.points[std::size_t(v[0])], m.points[std::size_t(v[1])], m.points[std::size_t(v[2])], m.points[std::size_t(v[3])]},
         level1);
   for (const Tet& a : level1) split(a, level2);
   std::array<glm::dvec3, kSamplesPerTet> pts;
-  for (std::size_t i = 0; i < pts.size(); ++i)
-    pts[i] = 0.25 * (level2[i][0] + level2[i][1] + level2[i][2] + level2[i][3]);
+  for (std::size_t i = 0; i < pts.size(); ++i) pts[i] = 0.25 * (level2[i][0] + level2[i][1] + level2[i][2] + level2[i][3]);
   return pts;
 }
 
@@ -345,7 +343,7 @@ int find_boundary_patch(const FdsRadiation& f, const fds::BoundaryFile& bf, cons
   int axis = 0;
   for (int a = 1; a < 3; ++a)
     if (std::abs(n[a]) > std::abs(n[axis])) axis = a;
-  if (std::abs(n[axis]) < 0.99) return -1;  // not axis-aligned: no FDS wall
+  if (std::abs(n[axis]) < 0.99) return -1;               // not axis-aligned: no FDS wall
   const int ior = -(axis + 1) * (n[axis] > 0 ? 1 : -1);  // FDS ior points into the gas
   // An exterior-wall patch also spans the parts an OBST covers (FDS writes values there too):
   // the cell on the gas side of p must be fluid.
@@ -415,8 +413,9 @@ double boundary_value(const FdsRadiation& f, const fds::BoundaryFile& bf, std::s
       weight *= up ? w[std::size_t(a)] : 1.0 - w[std::size_t(a)];
     }
     if (weight == 0) continue;
-    sum += weight * double(v[std::size_t(idx[0]) + std::size_t(len[0]) *
-                                                       (std::size_t(idx[1]) + std::size_t(len[1]) * std::size_t(idx[2]))]);
+    sum += weight *
+        double(v[std::size_t(idx[0]) +
+                 std::size_t(len[0]) * (std::size_t(idx[1]) + std::size_t(len[1]) * std::size_t(idx[2]))]);
   }
   return sum;
 }

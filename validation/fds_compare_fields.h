@@ -46,16 +46,16 @@ struct DevcSeries {
 // FDS's radiation problem on its (single) mesh at the 3D slice times, cells 0-based i fastest.
 struct FdsRadiation {
   std::string smv_path;
-  std::vector<double> x, y, z;  // node coordinates of mesh 1, m
-  std::vector<double> times;    // s, the slice frames' own times
-  std::vector<std::vector<double>> temperature, kappa, G;  // [frame][cell]: K, 1/m, W/m^2
-  std::vector<std::uint8_t> solid;                         // [cell] 1 = inside an OBST
-  mesh::fds::BoundaryFile wall_temperature, incident_flux; // as written (degC, kW/m^2)
-  std::vector<std::size_t> wall_frame, flux_frame;         // boundary-file frame of each slice frame
-  std::vector<DevcSeries> devc;                            // every DEVC column
-  std::vector<DevcSeries> hrr;                             // _hrr.csv: HRR, Q_RADI, ... (W)
-  DevcSeries step_size;                                    // _steps.csv: time step (s) vs time
-  glm::dvec3 devc_point{2.05, 0.65, 1.65};                 // the G_X205 device (README)
+  std::vector<double> x, y, z;                              // node coordinates of mesh 1, m
+  std::vector<double> times;                                // s, the slice frames' own times
+  std::vector<std::vector<double>> temperature, kappa, G;   // [frame][cell]: K, 1/m, W/m^2
+  std::vector<std::uint8_t> solid;                          // [cell] 1 = inside an OBST
+  mesh::fds::BoundaryFile wall_temperature, incident_flux;  // as written (degC, kW/m^2)
+  std::vector<std::size_t> wall_frame, flux_frame;          // boundary-file frame of each slice frame
+  std::vector<DevcSeries> devc;                             // every DEVC column
+  std::vector<DevcSeries> hrr;                              // _hrr.csv: HRR, Q_RADI, ... (W)
+  DevcSeries step_size;                                     // _steps.csv: time step (s) vs time
+  glm::dvec3 devc_point{2.05, 0.65, 1.65};                  // the G_X205 device (README)
   // HRRPUV per cell (W/m^3) at each slice frame from the HRRPUV SMOKE3D (bytes b = int(254 q /
   // 1200 kW/m^3) at nodes, each the mean of its 8 cells): a cell gets the mean of its 8 corner
   // nodes at (b + 0.5) / 254 * 1200 kW/m^3 (0 where b = 0), rescaled so that sum q V equals
@@ -113,8 +113,7 @@ struct FaceMatch {
   glm::dvec3 point{0};  // the face centroid
 };
 // Matches the boundary face centroid `p` with VST outward normal `n` (out of the fluid).
-int find_boundary_patch(const FdsRadiation& f, const mesh::fds::BoundaryFile& bf, const glm::dvec3& p,
-                        const glm::dvec3& n);
+int find_boundary_patch(const FdsRadiation& f, const mesh::fds::BoundaryFile& bf, const glm::dvec3& p, const glm::dvec3& n);
 std::vector<FaceMatch> match_boundary_faces(const FdsRadiation& f, const mesh::TetMesh& m);
 // Value of boundary-file frame `frame` at point p of patch `patch`: bilinear in the node values.
 double boundary_value(const FdsRadiation& f, const mesh::fds::BoundaryFile& bf, std::size_t frame, int patch,

@@ -45,7 +45,7 @@ double fds_net_gain(const FdsRadiation& f, std::size_t frame, bool plume_only, d
                            0.5 * (f.z[std::size_t(k)] + f.z[std::size_t(k) + 1])};
         if (f.solid[c] || (plume_only && !in_plume(p))) continue;
         const double V = (f.x[std::size_t(i) + 1] - f.x[std::size_t(i)]) * (f.y[std::size_t(j) + 1] - f.y[std::size_t(j)]) *
-                         (f.z[std::size_t(k) + 1] - f.z[std::size_t(k)]);
+            (f.z[std::size_t(k) + 1] - f.z[std::size_t(k)]);
         const double T = f.temperature[frame][c], K = f.kappa[frame][c];
         e += 4 * K * kSigma * T * T * T * T * V;
         a += K * f.G[frame][c] * V;
@@ -98,7 +98,7 @@ int face_at(const mesh::TetMesh& m, const glm::dvec3& p, int axis, double sign) 
       return (q[u] - o[u]) * (r[v] - o[v]) - (q[v] - o[v]) * (r[u] - o[u]);
     };
     const double d1 = cross2(a, bb, p), d2 = cross2(bb, c, p), d3 = cross2(c, a, p);
-    const bool neg = d1 < 0 || d2 < 0 || d3 < 0, pos = d1 > 0 || d2 > 0 || d3 > 0;
+    const bool neg = d1 < 0 || d2 < 0 || d3<0, pos = d1> 0 || d2 > 0 || d3 > 0;
     if (!(neg && pos)) return int(b);
   }
   return -1;
@@ -159,9 +159,7 @@ void write_plots(const CompareResult& r, const std::filesystem::path& dir) {
   series.push_back(q_fds);
   for (auto& s : q_vst) series.push_back(s);
   plot::write_png(dir / "compare_walls.png",
-                  {"Ceiling q_inc along y = 1.0 m, t = " + time_tag(fr.time) + " s", "x (m)",
-                   "q_inc (kW/m2)"},
-                  series);
+                  {"Ceiling q_inc along y = 1.0 m, t = " + time_tag(fr.time) + " s", "x (m)", "q_inc (kW/m2)"}, series);
 }
 
 }  // namespace
@@ -174,8 +172,8 @@ std::string compare_markdown(const CompareResult& r, const Case& c) {
      << "Written by `vst compare " << c.file.filename().string() << "` (docs/fds-compare.md). FDS run: `"
      << std::filesystem::path(r.fds.smv_path).filename().string() << "` (" << r.fds.nx() << "×" << r.fds.ny() << "×"
      << r.fds.nz() << " cells of 0.1 m). VST: " << m.num_tets() << " tets, " << m.patches.size()
-     << " patches. kappa and T from FDS's cell-centred slices (volume averages over "
-     << kSamplesPerTet << " points per tet), sigma_s = 0, emission kappa sigma T^4 / pi; walls eps = 0.9 at FDS's WALL "
+     << " patches. kappa and T from FDS's cell-centred slices (volume averages over " << kSamplesPerTet
+     << " points per tet), sigma_s = 0, emission kappa sigma T^4 / pi; walls eps = 0.9 at FDS's WALL "
         "TEMPERATURE; openings at sigma T_inf^4 (20 °C). Compared: G (FDS INTEGRATED INTENSITY, sampled like kappa) "
         "and the incident wall flux (FDS INCIDENT HEAT FLUX, area mean per VST patch).\n\n";
   md << "Methods:\n";
@@ -206,7 +204,8 @@ std::string compare_markdown(const CompareResult& r, const Case& c) {
     md << "\n| " << fmt("%.3f", fr.devc_G / 1e3) << " | " << fmt("%.3f", fr.cell_G / 1e3) << " | ";
     for (double g : fr.method_G_at_devc) md << fmt("%.3f", g / 1e3) << " | ";
     md << "\n\nkW/m². DEVC kappa " << fmt("%.4f", fr.devc_kappa) << " 1/m, T " << fmt("%.1f", fr.devc_T - kCelsiusToKelvin)
-       << " °C.\n\n### Solver runs\n\n| method | seconds | iterations | residual | energy balance |\n|---|---|---|---|---|\n";
+       << " °C.\n\n### Solver runs\n\n| method | seconds | iterations | residual | energy balance "
+          "|\n|---|---|---|---|---|\n";
     for (const MethodResult& mr : fr.results)
       md << "| " << mr.method << " | " << fmt("%.2f", mr.seconds) << " | " << mr.iterations << " | "
          << fmt("%.1e", mr.residual) << " | " << fmt("%.1e", mr.balance) << " |\n";
@@ -291,8 +290,8 @@ std::string compare_markdown(const CompareResult& r, const Case& c) {
      << fmt("%.3f", log.radiative_fraction) << ".";
   if (!r.fds.step_size.t.empty() && log.time_step_increment > 0 && log.angle_increment > 0)
     md << " A full angular sweep takes " << log.time_step_increment * log.angle_increment << " time steps, "
-       << fmt("%.2f", r.fds.step_size.at(last.time) * log.time_step_increment * log.angle_increment) << " s at t = "
-       << time_tag(last.time) << " s (step " << fmt("%.4f", r.fds.step_size.at(last.time))
+       << fmt("%.2f", r.fds.step_size.at(last.time) * log.time_step_increment * log.angle_increment)
+       << " s at t = " << time_tag(last.time) << " s (step " << fmt("%.4f", r.fds.step_size.at(last.time))
        << " s): FDS's G at an output time mixes intensities up to that old.";
   md << "\n";
   return md.str();

@@ -23,8 +23,8 @@ const Material& patch_material(const Case& c, const mesh::MeshFile& file, std::s
     throw Error(ErrorCategory::Internal, "mesh patch " + std::to_string(p) + " has no material name");
   const int mi = c.material_index(file.material_names[std::size_t(mp.material)]);
   if (mi < 0)
-    throw Error(ErrorCategory::CaseFile, "the mesh names material '" + file.material_names[std::size_t(mp.material)] +
-                                             "', which the case lacks",
+    throw Error(ErrorCategory::CaseFile,
+                "the mesh names material '" + file.material_names[std::size_t(mp.material)] + "', which the case lacks",
                 {c.file.string()});
   return c.materials[std::size_t(mi)];
 }
@@ -101,8 +101,9 @@ FrameTransport::FrameTransport(const Case& c, const mesh::MeshFile& file, const 
     : medium(1, fields.kappa, std::vector<double>(fields.kappa.size(), 0.0), {optics::PhaseFunction{}},
              flame_corrected ? fields.emission_fc : fields.emission) {
   if (flame_corrected && fields.emission_fc.empty())
-    throw Error(ErrorCategory::InputFile, "FDS's flame correction needs the run's HRRPUV SMOKE3D output and its "
-                                          "radiative fraction (CHID.out): the run lacks them");
+    throw Error(ErrorCategory::InputFile,
+                "FDS's flame correction needs the run's HRRPUV SMOKE3D output and its "
+                "radiative fraction (CHID.out): the run lacks them");
   problem.mesh = &file.mesh;
   problem.walker = &walker;
   problem.medium = &medium;
@@ -159,8 +160,8 @@ MethodResult solve_method(const std::string& name, const Case& c, const transpor
       s.quadrature = parse_quadrature("FDS104");
       s.scheme = dom::Scheme::Step;
     }
-    std::snprintf(buf, sizeof buf, "%s, %s scheme, tolerance %.0e", to_string(s.quadrature).c_str(),
-                  to_string(s.scheme), s.tolerance);
+    std::snprintf(buf, sizeof buf, "%s, %s scheme, tolerance %.0e", to_string(s.quadrature).c_str(), to_string(s.scheme),
+                  s.tolerance);
     tr = dom::solve_dom(p, s);
   } else {
     throw Error(ErrorCategory::Usage,

@@ -34,18 +34,18 @@ inline constexpr double kAmbientTemperature = 293.15;  // K, FDS's default TMPA 
 
 // What one frame puts on the tets and patches, FDS's answer sampled the same way included.
 struct FrameFields {
-  double time = 0;                                   // s
-  std::vector<double> kappa, temperature, G_fds;     // per tet: 1/m, K (emission-weighted), W/m^2
-  std::vector<double> emission;                      // per tet, W m^-3 sr^-1
+  double time = 0;                                // s
+  std::vector<double> kappa, temperature, G_fds;  // per tet: 1/m, K (emission-weighted), W/m^2
+  std::vector<double> emission;                   // per tet, W m^-3 sr^-1
   // The same with FDS's flame-zone correction (flame_correction(): C in flame cells); empty
   // without HRRPUV data.
   std::vector<double> emission_fc;
-  double flame_C = 1;                                // FDS's correction factor C (estimated)
-  std::size_t flame_cells = 0;                       // FDS cells with chi_r q''' > QR_CLIP
-  std::vector<double> wall_temperature;              // per patch, K ((<T_w^4>)^(1/4)); NaN: opening
-  std::vector<double> q_inc_fds;                     // per patch, W/m^2 (area average); NaN: none
-  std::vector<double> face_q_inc_fds;                // per boundary face, W/m^2; NaN: none
-  std::size_t fallback_faces = 0;                    // wall faces without a WALL TEMPERATURE value
+  double flame_C = 1;                    // FDS's correction factor C (estimated)
+  std::size_t flame_cells = 0;           // FDS cells with chi_r q''' > QR_CLIP
+  std::vector<double> wall_temperature;  // per patch, K ((<T_w^4>)^(1/4)); NaN: opening
+  std::vector<double> q_inc_fds;         // per patch, W/m^2 (area average); NaN: none
+  std::vector<double> face_q_inc_fds;    // per boundary face, W/m^2; NaN: none
+  std::size_t fallback_faces = 0;        // wall faces without a WALL TEMPERATURE value
 };
 
 // Everything FDS gives at slice frame `frame`, on the mesh.
@@ -64,9 +64,9 @@ struct FrameTransport {
 };
 
 struct MethodResult {
-  std::string method;                    // zone | dom | dom_fds
-  std::string settings;                  // human-readable solver settings
-  std::vector<double> G, q_inc;          // per tet, per patch: W/m^2
+  std::string method;            // zone | dom | dom_fds
+  std::string settings;          // human-readable solver settings
+  std::vector<double> G, q_inc;  // per tet, per patch: W/m^2
   double seconds = 0, balance = 0, residual = 0;
   int iterations = 0;
   bool converged = false;

@@ -51,7 +51,7 @@ struct PolyMesh {
   std::vector<std::int32_t> owner;                 // per face
   std::vector<std::int32_t> neighbour;             // per internal face
   std::vector<Patch> patches;
-  std::vector<std::int32_t> boundary_face;         // [face - num_internal()]: the VST boundary face
+  std::vector<std::int32_t> boundary_face;  // [face - num_internal()]: the VST boundary face
   std::size_t num_internal() const { return neighbour.size(); }
   std::size_t num_cells = 0;
 };
@@ -79,8 +79,8 @@ struct ExportSettings {
 struct ExportSummary {
   std::size_t cells = 0, faces = 0, internal_faces = 0, points = 0;
   std::vector<std::string> patches;
-  double kappa = 0, sigma_s = 0;  // 1/m
-  std::vector<std::string> notes; // what the OpenFOAM case leaves out (scattering in fvDOM, ...)
+  double kappa = 0, sigma_s = 0;   // 1/m
+  std::vector<std::string> notes;  // what the OpenFOAM case leaves out (scattering in fvDOM, ...)
 };
 
 // Writes the OpenFOAM case of frame 0 of `file` into `dir` (created; existing files replaced).

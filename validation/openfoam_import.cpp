@@ -45,10 +45,26 @@ struct Tokens {
   Tokens(const std::string& s, std::string w) : where(std::move(w)) {
     for (std::size_t k = 0; k < s.size();) {
       const char ch = s[k];
-      if (std::isspace(static_cast<unsigned char>(ch))) { ++k; continue; }
-      if (s.compare(k, 2, "//") == 0) { k = s.find('\n', k); if (k == std::string::npos) break; continue; }
-      if (s.compare(k, 2, "/*") == 0) { k = s.find("*/", k + 2); if (k == std::string::npos) break; k += 2; continue; }
-      if (std::string("(){};").find(ch) != std::string::npos) { t.emplace_back(1, ch); ++k; continue; }
+      if (std::isspace(static_cast<unsigned char>(ch))) {
+        ++k;
+        continue;
+      }
+      if (s.compare(k, 2, "//") == 0) {
+        k = s.find('\n', k);
+        if (k == std::string::npos) break;
+        continue;
+      }
+      if (s.compare(k, 2, "/*") == 0) {
+        k = s.find("*/", k + 2);
+        if (k == std::string::npos) break;
+        k += 2;
+        continue;
+      }
+      if (std::string("(){};").find(ch) != std::string::npos) {
+        t.emplace_back(1, ch);
+        ++k;
+        continue;
+      }
       if (ch == '"') {
         const std::size_t e = s.find('"', k + 1);
         t.push_back(s.substr(k, e == std::string::npos ? std::string::npos : e - k + 1));
@@ -56,7 +72,9 @@ struct Tokens {
         continue;
       }
       std::size_t e = k;
-      while (e < s.size() && !std::isspace(static_cast<unsigned char>(s[e])) && std::string("(){};\"").find(s[e]) == std::string::npos) ++e;
+      while (e < s.size() && !std::isspace(static_cast<unsigned char>(s[e])) &&
+             std::string("(){};\"").find(s[e]) == std::string::npos)
+        ++e;
       t.push_back(s.substr(k, e - k));
       k = e;
     }
@@ -109,7 +127,8 @@ struct Tokens {
     if (kind != "nonuniform") fail("expected uniform or nonuniform, got '" + kind + "'");
     if (next() != "List<scalar>") fail("expected List<scalar>");
     const double count = number();
-    if (count != double(n)) fail("list of " + std::to_string(long(count)) + " values where " + std::to_string(n) + " are expected");
+    if (count != double(n))
+      fail("list of " + std::to_string(long(count)) + " values where " + std::to_string(n) + " are expected");
     std::vector<double> v;
     if (!done() && t[i] == "{") {
       ++i;
@@ -137,8 +156,10 @@ fs::path last_time(const fs::path& dir) {
     if (end == n.c_str() + n.size() && !n.empty() && v > tb) tb = v, best = e.path();
   }
   if (best.empty())
-    throw Error(ErrorCategory::InputFile, "no time folder after 0: run OpenFOAM on the exported case first "
-                                          "(validation/openfoam/run_cube.sh, docs/openfoam.md)", {dir.string()});
+    throw Error(ErrorCategory::InputFile,
+                "no time folder after 0: run OpenFOAM on the exported case first "
+                "(validation/openfoam/run_cube.sh, docs/openfoam.md)",
+                {dir.string()});
   return best;
 }
 
@@ -156,7 +177,8 @@ double openfoam_seconds(const fs::path& dir) {
   const std::string log = read_text(dir / "log.thermoFoam");
   double v = -1;
   const std::regex re("ExecutionTime = ([0-9.eE+-]+) s");
-  for (auto it = std::sregex_iterator(log.begin(), log.end(), re); it != std::sregex_iterator(); ++it) v = std::stod((*it)[1]);
+  for (auto it = std::sregex_iterator(log.begin(), log.end(), re); it != std::sregex_iterator(); ++it)
+    v = std::stod((*it)[1]);
   return v;
 }
 
@@ -172,8 +194,8 @@ double g_diff(const mesh::TetMesh& m, const std::vector<double>& G, const std::v
 
 }  // namespace
 
-ScalarField parse_scalar_field(const std::string& text, std::size_t cells, const std::map<std::string, std::size_t>& patch_faces,
-                               const std::string& where) {
+ScalarField parse_scalar_field(const std::string& text, std::size_t cells,
+                               const std::map<std::string, std::size_t>& patch_faces, const std::string& where) {
   Tokens tk(text, where);
   tk.skip_header();
   ScalarField f;
@@ -234,14 +256,16 @@ Comparison compare(const Case& c, const fs::path& dir, const CompareSettings& s)
   const mesh::TetMesh& m = file.mesh;
   const PatchGroups groups = patch_groups(c, file);
   std::vector<int> face_group(m.boundary_faces.size());
-  for (std::size_t b = 0; b < face_group.size(); ++b) face_group[b] = groups.of_vst_patch[std::size_t(m.boundary_face_patch[b])];
+  for (std::size_t b = 0; b < face_group.size(); ++b)
+    face_group[b] = groups.of_vst_patch[std::size_t(m.boundary_face_patch[b])];
   const PolyMesh pm = make_poly_mesh(m, face_group, groups.names);
   const fs::path bfile = dir / "constant" / "polyMesh" / "boundary";
   const auto bnd = parse_boundary(read_text(bfile), bfile.string());
   bool same = bnd.size() == pm.patches.size();
   for (std::size_t i = 0; same && i < bnd.size(); ++i)
     same = bnd[i].name == pm.patches[i].name && bnd[i].start == pm.patches[i].start && bnd[i].size == pm.patches[i].size;
-  if (!same) throw Error(ErrorCategory::InputFile, "the OpenFOAM mesh is not this case's export (patches differ)", {bfile.string()});
+  if (!same)
+    throw Error(ErrorCategory::InputFile, "the OpenFOAM mesh is not this case's export (patches differ)", {bfile.string()});
 
   Comparison cmp;
   cmp.cells = m.num_tets();
@@ -249,8 +273,10 @@ Comparison compare(const Case& c, const fs::path& dir, const CompareSettings& s)
   for (std::size_t i = 0; i < c.surfaces.size(); ++i)
     if (s.region.empty() ? i == 0 : c.surfaces[i].name == s.region) region = int(i);
   if (region < 0)
-    throw Error(ErrorCategory::CaseFile, s.region.empty() ? "the case has no [[surface]] region to sample"
-                                                          : "the case has no [[surface]] named '" + s.region + "'", {c.file.string()});
+    throw Error(ErrorCategory::CaseFile,
+                s.region.empty() ? "the case has no [[surface]] region to sample"
+                                 : "the case has no [[surface]] named '" + s.region + "'",
+                {c.file.string()});
   cmp.region = c.surfaces[std::size_t(region)].name;
 
   const std::string rp = read_text(dir / "constant" / "radiationProperties");
@@ -272,7 +298,8 @@ Comparison compare(const Case& c, const fs::path& dir, const CompareSettings& s)
   double EA = 0, A = 0;
   for (const auto& p : pm.patches) {
     const auto it = q.boundary.find(p.name);
-    if (it == q.boundary.end()) throw Error(ErrorCategory::InputFile, "no value on patch " + p.name, {(tdir / "qin").string()});
+    if (it == q.boundary.end())
+      throw Error(ErrorCategory::InputFile, "no value on patch " + p.name, {(tdir / "qin").string()});
     for (std::size_t k = 0; k < p.size; ++k) {
       const auto b = std::size_t(pm.boundary_face[p.start + k - pm.num_internal()]);
       const auto vp = std::size_t(m.boundary_face_patch[b]);
@@ -332,7 +359,8 @@ Comparison compare(const Case& c, const fs::path& dir, const CompareSettings& s)
     ds.scheme = dom::Scheme::Step;
     const auto t0 = std::chrono::steady_clock::now();
     const auto r = dom::solve_dom(p2, ds);
-    cmp.rows.push_back(vst_row("VST DOM", to_string(ds.quadrature) + ", step, scattering left out (as fvDOM)", r, seconds_since(t0)));
+    cmp.rows.push_back(
+        vst_row("VST DOM", to_string(ds.quadrature) + ", step, scattering left out (as fvDOM)", r, seconds_since(t0)));
   }
   if (s.zone) {
     const auto zs = zone::zone_settings(c.solver);
@@ -347,15 +375,18 @@ Comparison compare(const Case& c, const fs::path& dir, const CompareSettings& s)
 }
 
 std::string format_table(const Comparison& cmp) {
-  std::string s = "| code | setting | E (W/m²) | E/σT⁴ | error vs exact | G diff vs OpenFOAM | time (s) | note |\n"
-                  "|---|---|---|---|---|---|---|---|\n";
+  std::string s =
+      "| code | setting | E (W/m²) | E/σT⁴ | error vs exact | G diff vs OpenFOAM | time (s) | note |\n"
+      "|---|---|---|---|---|---|---|---|\n";
   char buf[512];
   for (const auto& r : cmp.rows) {
-    const std::string err = std::isnan(r.error) ? "-" : (std::snprintf(buf, sizeof buf, "%+.2f %%", 100 * r.error), std::string(buf));
-    const std::string gd = std::isnan(r.g_diff) ? "-" : (std::snprintf(buf, sizeof buf, "%.2f %%", 100 * r.g_diff), std::string(buf));
+    const std::string err =
+        std::isnan(r.error) ? "-" : (std::snprintf(buf, sizeof buf, "%+.2f %%", 100 * r.error), std::string(buf));
+    const std::string gd =
+        std::isnan(r.g_diff) ? "-" : (std::snprintf(buf, sizeof buf, "%.2f %%", 100 * r.g_diff), std::string(buf));
     const std::string sec = r.seconds < 0 ? "-" : (std::snprintf(buf, sizeof buf, "%.2f", r.seconds), std::string(buf));
-    std::snprintf(buf, sizeof buf, "| %s | %s | %.6g | %.5f | %s | %s | %s | %s |\n", r.code.c_str(), r.setting.c_str(), r.flux,
-                  r.normalised, err.c_str(), gd.c_str(), sec.c_str(), r.note.c_str());
+    std::snprintf(buf, sizeof buf, "| %s | %s | %.6g | %.5f | %s | %s | %s | %s |\n", r.code.c_str(), r.setting.c_str(),
+                  r.flux, r.normalised, err.c_str(), gd.c_str(), sec.c_str(), r.note.c_str());
     s += buf;
   }
   return s;

@@ -45,9 +45,9 @@ struct BoundaryPatch {
 std::vector<BoundaryPatch> parse_boundary(const std::string& text, const std::string& where);
 
 struct CompareSettings {
-  std::string region;          // [[surface]] region to sample (default: the first)
-  double exact = std::nan(""); // exact E / sigma T_gas^4, if known
-  bool zone = true;            // also run the zone method
+  std::string region;           // [[surface]] region to sample (default: the first)
+  double exact = std::nan("");  // exact E / sigma T_gas^4, if known
+  bool zone = true;             // also run the zone method
 };
 
 struct CompareRow {
@@ -59,8 +59,8 @@ struct Comparison {
   std::vector<CompareRow> rows;
   std::string region, time_folder;
   std::size_t cells = 0;
-  int rays = 0;             // OpenFOAM directions (fvDOM: 4 nPhi nTheta)
-  double max_dT = 0;        // K, max |T_OpenFOAM - T_exported| over cells (frozen-energy check)
+  int rays = 0;       // OpenFOAM directions (fvDOM: 4 nPhi nTheta)
+  double max_dT = 0;  // K, max |T_OpenFOAM - T_exported| over cells (frozen-energy check)
   std::vector<std::string> notes;
 };
 

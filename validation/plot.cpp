@@ -177,15 +177,17 @@ namespace {
 // One layout with the y range widened by `headroom` steps above the data (log: decades, linear:
 // 30 % of the data range each), room the legend may need; *hides_marker: the legend covers a
 // data marker in every corner.
-Rendered render_with_headroom(const Axes& axes, const std::vector<Series>& series, int width, int height,
-                              int headroom, bool* hides_marker) {
+Rendered render_with_headroom(const Axes& axes, const std::vector<Series>& series, int width, int height, int headroom,
+                              bool* hides_marker) {
   if (width < 160 || height < 120 || width > 10000 || height > 10000)
-    throw Error(ErrorCategory::Internal, "plot size " + std::to_string(width) + " x " + std::to_string(height) +
-                                             " outside 160 x 120 .. 10000 x 10000");
+    throw Error(
+        ErrorCategory::Internal,
+        "plot size " + std::to_string(width) + " x " + std::to_string(height) + " outside 160 x 120 .. 10000 x 10000");
   for (const auto& s : series)
     if (s.x.size() != s.y.size())
-      throw Error(ErrorCategory::Internal, "plot series '" + s.label + "' has " + std::to_string(s.x.size()) +
-                                               " x and " + std::to_string(s.y.size()) + " y values");
+      throw Error(ErrorCategory::Internal,
+                  "plot series '" + s.label + "' has " + std::to_string(s.x.size()) + " x and " +
+                      std::to_string(s.y.size()) + " y values");
   const int scale = (width >= 640 && height >= 420) ? 2 : 1, ch = 10 * scale, pad = 4 * scale;
 
   // Data ranges over the usable points.
@@ -249,13 +251,13 @@ Rendered render_with_headroom(const Axes& axes, const std::vector<Series>& serie
   auto fit = [&](const std::string& s, int room) { return text_width(s, scale) <= room ? scale : 1; };
   if (!axes.title.empty()) {
     const int sc = fit(axes.title, width - 2 * pad);
-    draw_text(img, std::max(0, (clip.x0 + clip.x1 - text_width(axes.title, sc)) / 2), pad + (scale - sc) * 4,
-              axes.title, sc, kBlack);
+    draw_text(img, std::max(0, (clip.x0 + clip.x1 - text_width(axes.title, sc)) / 2), pad + (scale - sc) * 4, axes.title, sc,
+              kBlack);
   }
   if (!axes.x_label.empty()) {
     const int sc = fit(axes.x_label, width - 2 * pad);
-    draw_text(img, std::max(0, (clip.x0 + clip.x1 - text_width(axes.x_label, sc)) / 2), clip.y1 + 4 * pad + ch,
-              axes.x_label, sc, kBlack);
+    draw_text(img, std::max(0, (clip.x0 + clip.x1 - text_width(axes.x_label, sc)) / 2), clip.y1 + 4 * pad + ch, axes.x_label,
+              sc, kBlack);
   }
   if (!axes.y_label.empty()) {
     const int sc = fit(axes.y_label, clip.y1 - clip.y0);
@@ -305,7 +307,7 @@ Rendered render_with_headroom(const Axes& axes, const std::vector<Series>& serie
     std::size_t n = 0, hidden = 0;
     for (const auto& m : marker_at)
       hidden += m[0] + h >= corners[k][0] && m[0] - h < corners[k][0] + bw && m[1] + h >= corners[k][1] &&
-                m[1] - h < corners[k][1] + bh;
+          m[1] - h < corners[k][1] + bh;
     for (int y = corners[k][1]; y < corners[k][1] + bh; ++y)
       for (int x = corners[k][0]; x < corners[k][0] + bw; ++x) {
         const Rgb p = img.get(x, y);

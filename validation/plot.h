@@ -22,8 +22,8 @@
 namespace vst::validation::plot {
 
 struct Series {
-  std::string label;               // legend text
-  std::vector<double> x, y;        // same length; non-finite or (log axis) <= 0 points are skipped
+  std::string label;         // legend text
+  std::vector<double> x, y;  // same length; non-finite or (log axis) <= 0 points are skipped
   bool lines = true, markers = true;
 };
 
@@ -37,13 +37,13 @@ struct Axes {
 // 8-bit RGB PNG of width x height pixels, written atomically (core/atomic_file.h). Text is drawn
 // with a small built-in bitmap font (ASCII 32..126; no font library). vst::Error(Io,...)
 // naming the file on failure; vst::Error(Internal) for x/y length mismatch.
-void write_png(const std::filesystem::path& file, const Axes& axes, const std::vector<Series>& series,
-               int width = 800, int height = 560);
+void write_png(const std::filesystem::path& file, const Axes& axes, const std::vector<Series>& series, int width = 800,
+               int height = 560);
 
 // What write_png draws, for callers that compose or inspect it (the tests).
 struct Rendered {
   projection::Raster image;
-  int frame_x0 = 0, frame_y0 = 0, frame_x1 = 0, frame_y1 = 0;  // plot frame, inclusive pixel bounds
+  int frame_x0 = 0, frame_y0 = 0, frame_x1 = 0, frame_y1 = 0;      // plot frame, inclusive pixel bounds
   int legend_x0 = 0, legend_y0 = 0, legend_x1 = 0, legend_y1 = 0;  // legend box inside the frame
 };
 Rendered render(const Axes& axes, const std::vector<Series>& series, int width = 800, int height = 560);
@@ -53,9 +53,9 @@ std::array<std::uint8_t, 3> series_colour(std::size_t i);
 
 // Tick values of an axis over [lo, hi] (data range; log: both > 0), and the widened axis range.
 struct Ticks {
-  double lo = 0, hi = 1;           // axis range (log: the values, not their logarithms)
-  std::vector<double> major;       // labelled
-  std::vector<double> minor;       // unlabelled (log axes: 2..9 x 10^k)
+  double lo = 0, hi = 1;      // axis range (log: the values, not their logarithms)
+  std::vector<double> major;  // labelled
+  std::vector<double> minor;  // unlabelled (log axes: 2..9 x 10^k)
 };
 Ticks make_ticks(double lo, double hi, bool log);
 // Tick label text: "0.5", "20", "1e-3", "2e+4".

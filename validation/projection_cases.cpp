@@ -99,13 +99,14 @@ Evaluation view_single_scatter(const Case& c) {
       ev.reference.push_back(sum * (b - a) / (3 * n));
       double mean = 0;
       for (int k = 0; k < spp; ++k) {
-        const auto s = gatherer.trace(ray.origin, ray.dir, start, (std::uint64_t(y) * 4096u + std::uint64_t(x)) * 1024u + std::uint64_t(k));
+        const auto s = gatherer.trace(ray.origin, ray.dir, start,
+                                      (std::uint64_t(y) * 4096u + std::uint64_t(x)) * 1024u + std::uint64_t(k));
         mean += scene.bands.luminance(s.radiance) / spp;
       }
       ev.computed.push_back(mean);
     }
   ev.note = std::to_string(ev.computed.size()) + " pixels x " + std::to_string(spp) + " samples, " +
-            std::to_string(scene.file.mesh.num_tets()) + " tets";
+      std::to_string(scene.file.mesh.num_tets()) + " tets";
   return ev;
 }
 

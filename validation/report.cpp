@@ -71,7 +71,7 @@ std::string machine_description() {
       break;
     }
   std::string s = std::to_string(std::thread::hardware_concurrency()) + " hardware threads (nproc), " +
-                  std::to_string(omp_get_max_threads()) + " OpenMP threads";
+      std::to_string(omp_get_max_threads()) + " OpenMP threads";
   if (!model.empty()) s += ", " + model;
   return s;
 }
@@ -121,8 +121,7 @@ void write_comparison_plot(const fs::path& file, const ComparisonRows& g) {
     tol.markers = false;
     series.push_back(tol);
   }
-  plot::write_png(file, {g.name + ": error against run time", "wall time (s)", g.rows.front().metric, true, true},
-                  series);
+  plot::write_png(file, {g.name + ": error against run time", "wall time (s)", g.rows.front().metric, true, true}, series);
 }
 
 }  // namespace
@@ -202,8 +201,8 @@ std::string report_markdown(const std::vector<ComparisonRows>& groups, const Rep
     bool pass = true;
     for (const Row& r : g.rows) worst = std::max(worst, r.error), seconds += r.seconds, pass = pass && r.pass;
     md << "| [" << g.name << "](#" << g.name << ") | " << g.rows.size() << " | " << fmt("%.3e", worst) << " | "
-       << fmt("%.1e", g.rows.front().tolerance) << " | " << (pass ? "pass" : "**FAIL**") << " | "
-       << fmt("%.2f", seconds) << " |\n";
+       << fmt("%.1e", g.rows.front().tolerance) << " | " << (pass ? "pass" : "**FAIL**") << " | " << fmt("%.2f", seconds)
+       << " |\n";
   }
   for (const auto& g : groups) {
     const Row& f = g.rows.front();

@@ -48,7 +48,8 @@ inline double region_mean(const Case& c, const mesh::MeshFile& file, const std::
   int region = -1;
   for (std::size_t i = 0; i < c.surfaces.size(); ++i)
     if (c.surfaces[i].name == name) region = int(i);
-  if (region < 0) throw Error(ErrorCategory::CaseFile, "the case has no [[surface]] named '" + name + "'", {c.file.string()});
+  if (region < 0)
+    throw Error(ErrorCategory::CaseFile, "the case has no [[surface]] named '" + name + "'", {c.file.string()});
   double vA = 0, A = 0;
   for (std::size_t p = 0; p < file.mesh.patches.size(); ++p)
     if (file.mesh.patches[p].region == region) {

@@ -125,7 +125,8 @@ double longest_edge(const mesh::TetMesh& m, std::size_t t) {
   double h = 0;
   for (int a = 0; a < 4; ++a)
     for (int b = a + 1; b < 4; ++b) {
-      const glm::dvec3 d = m.points[std::size_t(m.tets[t][std::size_t(a)])] - m.points[std::size_t(m.tets[t][std::size_t(b)])];
+      const glm::dvec3 d =
+          m.points[std::size_t(m.tets[t][std::size_t(a)])] - m.points[std::size_t(m.tets[t][std::size_t(b)])];
       h = std::max(h, std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z));
     }
   return h;
@@ -183,8 +184,8 @@ std::vector<StiffResult> run_case(const StiffCase& sc, const fs::path& folder, c
       const auto t1 = Clock::now();
       montecarlo::PathTracerSettings ms;
       ms.collided_only = true;  // the solvers' collided field
-      const montecarlo::PathTracer tracer(fp.walker, fp.medium, fp.lights,
-                                          montecarlo::SurfaceProperties::from_problem(p), ms);
+      const montecarlo::PathTracer tracer(fp.walker, fp.medium, fp.lights, montecarlo::SurfaceProperties::from_problem(p),
+                                          ms);
       const int per_patch = std::max(4, o.monte_carlo_paths / std::max(1, int(ci.patches)));
       montecarlo::PathStats stats;
       const auto est = tracer.all_patch_irradiance(per_patch, c.solver.seed, &stats);
@@ -242,8 +243,8 @@ std::size_t run_matrix(const fs::path& folder, const std::vector<std::string>& o
   std::vector<CaseInfo> infos;
   std::vector<StiffResult> results;
   const auto t0 = Clock::now();
-  std::fprintf(out, "%-22s %-10s %9s %10s %6s %8s %10s %9s  %s\n", "case", "method", "converged", "iterations",
-               "finite", "non-neg", "balance", "time (s)", "result");
+  std::fprintf(out, "%-22s %-10s %9s %10s %6s %8s %10s %9s  %s\n", "case", "method", "converged", "iterations", "finite",
+               "non-neg", "balance", "time (s)", "result");
   for (const auto& c : cases) {
     CaseInfo info;
     const auto rs = run_case(c, folder, {}, &info);
@@ -256,8 +257,8 @@ std::size_t run_matrix(const fs::path& folder, const std::vector<std::string>& o
       if (r.iterative && r.ran) std::snprintf(balance, sizeof balance, "%.1e", r.balance);
       std::fprintf(out, "%-22s %-10s %9s %10ld %6s %8s %10s %9.2f  %s%s%s\n", r.case_name.c_str(), r.method.c_str(),
                    r.iterative ? (r.converged ? "yes" : "no") : "-", r.iterations, r.finite ? "yes" : "no",
-                   r.non_negative ? "yes" : "no", balance, r.seconds, r.pass ? "pass" : "FAIL",
-                   r.error.empty() ? "" : "  ", r.error.c_str());
+                   r.non_negative ? "yes" : "no", balance, r.seconds, r.pass ? "pass" : "FAIL", r.error.empty() ? "" : "  ",
+                   r.error.c_str());
       std::fflush(out);
       results.push_back(r);
     }

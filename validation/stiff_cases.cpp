@@ -20,26 +20,44 @@ const std::vector<StiffCase>& matrix() {
     std::vector<StiffCase> v;
     // Per-cell optical thickness, albedo 0.5.
     for (const char* k : {"7e-6", "7e-3", "7", "7e2", "7e4"})
-      v.push_back({std::string("box_K_") + k, std::string("K = ") + k + " 1/m, albedo 0.5", box,
-                   {std::string("medium.value=") + k}, true});
+      v.push_back({std::string("box_K_") + k,
+                   std::string("K = ") + k + " 1/m, albedo 0.5",
+                   box,
+                   {std::string("medium.value=") + k},
+                   true});
     // Albedo at K h ~ 1 (box optical size 5).
     for (const char* a : {"0", "0.9", "0.99", "0.9999"})
-      v.push_back({std::string("box_albedo_") + a, std::string("K = 7 1/m, albedo ") + a, box,
-                   {"medium.value=7", std::string("medium.albedo=") + a}, true});
+      v.push_back({std::string("box_albedo_") + a,
+                   std::string("K = 7 1/m, albedo ") + a,
+                   box,
+                   {"medium.value=7", std::string("medium.albedo=") + a},
+                   true});
     // Anisotropy at albedo 0.9.
     for (const char* g : {"-0.5", "0.5", "0.9", "0.98"})
-      v.push_back({std::string("box_g_") + g, std::string("K = 7 1/m, albedo 0.9, g = ") + g, box,
-                   {"medium.value=7", "medium.albedo=0.9", std::string("medium.asymmetry=") + g}, true});
+      v.push_back({std::string("box_g_") + g,
+                   std::string("K = 7 1/m, albedo 0.9, g = ") + g,
+                   box,
+                   {"medium.value=7", "medium.albedo=0.9", std::string("medium.asymmetry=") + g},
+                   true});
     // All at once: optically thick (box size 500), nearly conservative, forward peaked, and the
     // coarse S4 set (S8 takes 3 x as long: ~270 GMRES sweeps). A photon random-walks ~500^2
     // collisions before it reaches a wall: no Monte Carlo.
-    v.push_back({"box_thick_conservative", "K = 500 1/m, albedo 0.9999, g = 0.98, S4", box,
-                 {"medium.value=500", "medium.albedo=0.9999", "medium.asymmetry=0.98", "solver.quadrature=S4"}, false});
-    v.push_back({"luminance_ratio_1e8", "luminaire 1e6 cd/m^2 and sign 1e-2 cd/m^2, RGB",
-                 "cases/stiff_luminance_ratio/case.toml", {}, true});
+    v.push_back({"box_thick_conservative",
+                 "K = 500 1/m, albedo 0.9999, g = 0.98, S4",
+                 box,
+                 {"medium.value=500", "medium.albedo=0.9999", "medium.asymmetry=0.98", "solver.quadrature=S4"},
+                 false});
+    v.push_back({"luminance_ratio_1e8",
+                 "luminaire 1e6 cd/m^2 and sign 1e-2 cd/m^2, RGB",
+                 "cases/stiff_luminance_ratio/case.toml",
+                 {},
+                 true});
     v.push_back({"sliver_tets", "5 mm slab, radius-edge bound 100", "cases/stiff_sliver/case.toml", {}, true});
-    v.push_back({"corridor_100m", "100 x 1 x 1 m corridor, open end, tau 30 end to end",
-                 "cases/stiff_corridor/case.toml", {}, true});
+    v.push_back({"corridor_100m",
+                 "100 x 1 x 1 m corridor, open end, tau 30 end to end",
+                 "cases/stiff_corridor/case.toml",
+                 {},
+                 true});
     return v;
   }();
   return m;
@@ -75,7 +93,7 @@ std::string markdown(const std::vector<StiffCase>& cases, const std::vector<Case
      << "Written by `vst validate --stiff` (validation/stiff.h), " << date << ", " << num("%.1f", total_seconds)
      << " s: " << results.size() - failures << " of " << results.size() << " results pass"
      << (cases.size() < matrix().size() ? " (only " + std::to_string(cases.size()) + " of the matrix's " +
-                                              std::to_string(matrix().size()) + " cases were run)"
+                 std::to_string(matrix().size()) + " cases were run)"
                                         : std::string())
      << ".\n\n"
      << "Every case is solved by the zone method, discrete ordinates and (where a few thousand paths are "
@@ -102,9 +120,8 @@ std::string markdown(const std::vector<StiffCase>& cases, const std::vector<Case
     std::string note = r.note;
     if (!r.error.empty()) note = "**" + r.error + "**" + (note.empty() ? "" : "; " + note);
     md << "| " << r.case_name << " | " << r.method << " | " << (r.iterative ? (r.converged ? "yes" : "**no**") : "-")
-       << " | " << r.iterations << " | " << (r.finite ? "yes" : "**no**") << " | "
-       << (r.non_negative ? "yes" : "**no**") << " | "
-       << (r.iterative && r.ran ? num("%.1e", r.balance) : std::string("-")) << " | " << num("%.2f", r.seconds)
+       << " | " << r.iterations << " | " << (r.finite ? "yes" : "**no**") << " | " << (r.non_negative ? "yes" : "**no**")
+       << " | " << (r.iterative && r.ran ? num("%.1e", r.balance) : std::string("-")) << " | " << num("%.2f", r.seconds)
        << " | " << (r.pass ? "pass" : "**FAIL**") << " | " << cell(note) << " |\n";
   }
   return md.str();

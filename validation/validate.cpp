@@ -15,8 +15,9 @@ namespace fs = std::filesystem;
 
 double metric_error(const std::string& metric, const Evaluation& e) {
   if (e.computed.size() != e.reference.size() || e.computed.empty())
-    throw Error(ErrorCategory::Internal, "evaluation has " + std::to_string(e.computed.size()) + " computed and " +
-                                             std::to_string(e.reference.size()) + " reference values");
+    throw Error(ErrorCategory::Internal,
+                "evaluation has " + std::to_string(e.computed.size()) + " computed and " +
+                    std::to_string(e.reference.size()) + " reference values");
   double worst = 0, sum2 = 0, sum_abs2 = 0, sum_ref = 0;
   for (std::size_t i = 0; i < e.computed.size(); ++i) {
     const double c = e.computed[i], r = e.reference[i];
@@ -30,8 +31,8 @@ double metric_error(const std::string& metric, const Evaluation& e) {
       sum_abs2 += abs_err * abs_err;
       sum_ref += std::abs(r);
     } else
-      throw Error(ErrorCategory::CaseFile, "unknown metric '" + metric +
-                                               "' (max_rel_error, rms_rel_error, rms_error_over_mean, max_abs_error)");
+      throw Error(ErrorCategory::CaseFile,
+                  "unknown metric '" + metric + "' (max_rel_error, rms_rel_error, rms_error_over_mean, max_abs_error)");
   }
   const double n = double(e.computed.size());
   if (metric == "rms_rel_error") return std::sqrt(sum2 / n);
@@ -63,7 +64,8 @@ std::vector<Row> run_manifest(const fs::path& manifest, const std::vector<std::s
     const std::string name = t.required_string("name");
     const fs::path case_file = manifest.parent_path() / t.required_string("case");
     const std::string evaluator = t.required_string("evaluator");
-    const std::string metric = t.choice("metric", "max_rel_error", {"max_rel_error", "rms_rel_error", "rms_error_over_mean", "max_abs_error"});
+    const std::string metric =
+        t.choice("metric", "max_rel_error", {"max_rel_error", "rms_rel_error", "rms_error_over_mean", "max_abs_error"});
     const double tolerance = t.positive("tolerance", 0);
     const std::string quantity = t.required_string("quantity");    // documentation keys: what is compared,
     const std::string reference = t.required_string("reference");  // the exact or reference solution,
@@ -123,13 +125,14 @@ std::vector<Row> run_manifest(const fs::path& manifest, const std::vector<std::s
       r.pass = r.error <= tolerance;
       r.quantity = quantity, r.reference = reference, r.source = source;
       r.slow = run_slow, r.main_plot = main_plot;
-      std::printf("%-28s %-44s %9.2f %11.3e %10.1e  %s  %s\n", r.comparison.c_str(), r.setting.c_str(), r.seconds,
-                  r.error, r.tolerance, r.pass ? "pass" : "FAIL", r.note.c_str());
+      std::printf("%-28s %-44s %9.2f %11.3e %10.1e  %s  %s\n", r.comparison.c_str(), r.setting.c_str(), r.seconds, r.error,
+                  r.tolerance, r.pass ? "pass" : "FAIL", r.note.c_str());
       std::fflush(stdout);
       rows.push_back(r);
     }
   }
-  if (!only.empty() && rows.empty()) throw Error(ErrorCategory::Usage, "no comparison of that name in the manifest", {manifest.string()});
+  if (!only.empty() && rows.empty())
+    throw Error(ErrorCategory::Usage, "no comparison of that name in the manifest", {manifest.string()});
   return rows;
 }
 

@@ -16,8 +16,9 @@ void write_grid(const std::filesystem::path& file, const mesh::TetMesh& m, const
   const std::size_t nc = tets ? m.tets.size() : m.boundary_faces.size();
   for (const CellField& f : fields) {
     if (f.values.size() != nc)
-      throw Error(ErrorCategory::Internal, "VTK field '" + f.name + "' has " + std::to_string(f.values.size()) +
-                                               " values for " + std::to_string(nc) + " cells");
+      throw Error(ErrorCategory::Internal,
+                  "VTK field '" + f.name + "' has " + std::to_string(f.values.size()) + " values for " + std::to_string(nc) +
+                      " cells");
     if (f.name.empty() || f.name.find_first_of(" \t\n") != std::string::npos)
       throw Error(ErrorCategory::Internal, "VTK field name '" + f.name + "' must be one token");
   }

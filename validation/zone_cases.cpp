@@ -74,8 +74,8 @@ const SurfaceRegion& region(const Case& c, const std::string& name) {
 double parallel_rectangles(double a, double b, double c) {
   const double X = a / c, Y = b / c;
   const double t = std::log(std::sqrt((1 + X * X) * (1 + Y * Y) / (1 + X * X + Y * Y))) +
-                   X * std::sqrt(1 + Y * Y) * std::atan(X / std::sqrt(1 + Y * Y)) +
-                   Y * std::sqrt(1 + X * X) * std::atan(Y / std::sqrt(1 + X * X)) - X * std::atan(X) - Y * std::atan(Y);
+      X * std::sqrt(1 + Y * Y) * std::atan(X / std::sqrt(1 + Y * Y)) +
+      Y * std::sqrt(1 + X * X) * std::atan(Y / std::sqrt(1 + X * X)) - X * std::atan(X) - Y * std::atan(Y);
   return 2.0 / (kPi * X * Y) * t;
 }
 
@@ -83,10 +83,10 @@ double parallel_rectangles(double a, double b, double c) {
 // rectangle of height h sharing an edge of length l.
 double perpendicular_rectangles(double w, double h, double l) {
   const double W = w / l, H = h / l, W2 = W * W, H2 = H * H, R2 = W2 + H2;
-  const double log_term = std::log((1 + W2) * (1 + H2) / (1 + R2)) +
-                          W2 * std::log(W2 * (1 + R2) / ((1 + W2) * R2)) + H2 * std::log(H2 * (1 + R2) / ((1 + H2) * R2));
+  const double log_term = std::log((1 + W2) * (1 + H2) / (1 + R2)) + W2 * std::log(W2 * (1 + R2) / ((1 + W2) * R2)) +
+      H2 * std::log(H2 * (1 + R2) / ((1 + H2) * R2));
   return (W * std::atan(1 / W) + H * std::atan(1 / H) - std::sqrt(R2) * std::atan(1 / std::sqrt(R2)) + 0.25 * log_term) /
-         (kPi * W);
+      (kPi * W);
 }
 
 // Howell B-3 (Siegel & Howell, App. C): plane element to a parallel rectangle a x b with one
@@ -95,7 +95,7 @@ double element_to_corner_rectangle(double a, double b, double c) {
   const double A = a / c, B = b / c;
   return (A / std::sqrt(1 + A * A) * std::atan(B / std::sqrt(1 + A * A)) +
           B / std::sqrt(1 + B * B) * std::atan(A / std::sqrt(1 + B * B))) /
-         (2 * kPi);
+      (2 * kPi);
 }
 
 // View factor from the "receiver" region to the "hot" one, F = E_receiver / (sigma T_hot^4)
@@ -142,7 +142,8 @@ Evaluation zone_coaxial_disks(const Case& c) {
   if (c.solver.bands != BandMode::Grey)
     throw Error(ErrorCategory::CaseFile, "zone comparisons run in the grey thermal band set", {c.file.string()});
   if (c.geometry.size() != 1 || !c.enclosures.empty() || !c.obstructions.empty())
-    throw Error(ErrorCategory::CaseFile, "zone_coaxial_disks needs one [[geometry]] enclosure and no boxes", {c.file.string()});
+    throw Error(ErrorCategory::CaseFile, "zone_coaxial_disks needs one [[geometry]] enclosure and no boxes",
+                {c.file.string()});
   const mesh::MeshFile file = mesh::build_mesh(c);
   const mesh::TetMesh& m = file.mesh;
   solver::FrameProblem fp(c, file, 0);
@@ -150,14 +151,16 @@ Evaluation zone_coaxial_disks(const Case& c) {
   std::vector<int> cap(m.patches.size(), 0);  // -1 bottom (hot), +1 top (receiver)
   double A[2] = {0, 0}, z[2] = {0, 0};
   for (std::size_t i = 0; i < m.patches.size(); ++i) {
-    if (p.reflectance[i] != 0) throw Error(ErrorCategory::CaseFile, "zone_coaxial_disks needs black walls", {c.file.string()});
+    if (p.reflectance[i] != 0)
+      throw Error(ErrorCategory::CaseFile, "zone_coaxial_disks needs black walls", {c.file.string()});
     const mesh::Patch& q = m.patches[i];
     if (std::abs(q.normal.z) < 1 - 1e-12) continue;
     cap[i] = q.normal.z < 0 ? -1 : 1;
     A[cap[i] > 0] += q.area;
     z[cap[i] > 0] += q.area * q.centroid.z;
   }
-  if (!(A[0] > 0 && A[1] > 0)) throw Error(ErrorCategory::CaseFile, "the enclosure has no caps facing -z and +z", {c.file.string()});
+  if (!(A[0] > 0 && A[1] > 0))
+    throw Error(ErrorCategory::CaseFile, "the enclosure has no caps facing -z and +z", {c.file.string()});
   const double z0 = z[0] / A[0], z1 = z[1] / A[1];
   // Cap centroids and circumradii from the exact (never moved) cap outline vertices.
   glm::dvec3 centre[2]{glm::dvec3(0), glm::dvec3(0)};
@@ -184,8 +187,9 @@ Evaluation zone_coaxial_disks(const Case& c) {
   ev.computed.push_back(EA / A[1] / E_hot);
   ev.reference.push_back(coaxial_disks(r[0], r[1], z1 - z0));
   char buf[200];
-  std::snprintf(buf, sizeof buf, "r %.4g m, h %.4g m, F exact %.6f, polygon area deficit %.2e; %zu tets, %zu patches, balance %.1e",
-                r[0], z1 - z0, ev.reference[0], 1 - A[0] / (kPi * r[0] * r[0]), m.num_tets(), m.patches.size(),
+  std::snprintf(buf, sizeof buf,
+                "r %.4g m, h %.4g m, F exact %.6f, polygon area deficit %.2e; %zu tets, %zu patches, balance %.1e", r[0],
+                z1 - z0, ev.reference[0], 1 - A[0] / (kPi * r[0] * r[0]), m.num_tets(), m.patches.size(),
                 result.balance.rel_error);
   ev.note = buf;
   return ev;
@@ -204,7 +208,7 @@ Evaluation zone_fds_radiation_box(const Case& c) {
     const glm::dvec3 x = 0.5 * (s.lo + s.hi);
     const double d = 1.0, y = x.y, z = x.z;
     const double Phi = element_to_corner_rectangle(y, z, d) + element_to_corner_rectangle(1 - y, z, d) +
-                       element_to_corner_rectangle(y, 1 - z, d) + element_to_corner_rectangle(1 - y, 1 - z, d);
+        element_to_corner_rectangle(y, 1 - z, d) + element_to_corner_rectangle(1 - y, 1 - z, d);
     ev.computed.push_back(run.region_irradiance(c, s.name) / E_hot);
     ev.reference.push_back(Phi);
   }
@@ -242,8 +246,10 @@ Evaluation zone_isothermal_enclosure(const Case& c) {
 Evaluation zone_black_cube_centre_flux(const Case& c) {
   if (c.enclosures.size() != 1 || c.medium.type != MediumSettings::Type::Homogeneous ||
       c.medium.quantity != MediumSettings::Quantity::Extinction || c.medium.albedo != 0)
-    throw Error(ErrorCategory::CaseFile, "zone_black_cube_centre_flux needs one enclosure and a homogeneous "
-                                         "non-scattering extinction_coefficient medium", {c.file.string()});
+    throw Error(ErrorCategory::CaseFile,
+                "zone_black_cube_centre_flux needs one enclosure and a homogeneous "
+                "non-scattering extinction_coefficient medium",
+                {c.file.string()});
   const double L = c.enclosures[0].hi.x - c.enclosures[0].lo.x;
   const ZoneRun run(c);
   const double Tg = c.medium.temperature;

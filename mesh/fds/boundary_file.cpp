@@ -39,7 +39,8 @@ BoundaryFile read_boundary_file(const std::string& path, bool cell_centred) {
     if (patch.ior == 0 || std::abs(patch.ior) > 3 || patch.obst_index < 0 || patch.mesh < 1)
       f.fail("boundary patch " + std::to_string(p + 1) + " has ior " + std::to_string(patch.ior) + ", obst " +
                  std::to_string(patch.obst_index) + ", mesh " + std::to_string(patch.mesh) +
-                 " (expected ior ±1..±3, obst >= 0, mesh >= 1)", at);
+                 " (expected ior ±1..±3, obst >= 0, mesh >= 1)",
+             at);
     const int axis = std::abs(patch.ior) - 1;
     if (patch.ijk[2 * axis] != patch.ijk[2 * axis + 1])
       f.fail("boundary patch " + std::to_string(p + 1) + " is not flat along its normal axis", at);
@@ -51,7 +52,9 @@ BoundaryFile read_boundary_file(const std::string& path, bool cell_centred) {
     const std::int64_t at = f.position();
     const double t = f.read_floats(1, "boundary time record")[0];
     if (!b.times.empty() && !(t > b.times.back()))
-      f.fail("boundary time " + std::to_string(t) + " s does not increase (previous " + std::to_string(b.times.back()) + " s)", at);
+      f.fail(
+          "boundary time " + std::to_string(t) + " s does not increase (previous " + std::to_string(b.times.back()) + " s)",
+          at);
     std::vector<std::vector<float>> frame;
     frame.reserve(b.patches.size());
     for (const auto& patch : b.patches) frame.push_back(f.read_floats(patch.num_values(), "boundary patch data record"));

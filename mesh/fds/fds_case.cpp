@@ -19,10 +19,8 @@ void face_rectangle(const fds::Box& b, int f, glm::dvec3& lo, glm::dvec3& hi) {
   lo = b.lo;
   hi = b.hi;
   const int axis = f / 2;
-  if (f % 2 == 0)
-    hi[axis] = lo[axis];
-  else
-    lo[axis] = hi[axis];
+  if (f % 2 == 0) hi[axis] = lo[axis];
+  else lo[axis] = hi[axis];
 }
 
 }  // namespace
@@ -50,8 +48,8 @@ void resolve_fds_case(Case& c, std::vector<std::string>* notes) {
   }
   for (const Mesh& m : smv.meshes) {
     const fds::Box b = m.bounds();
-    c.enclosures.push_back({"FDS mesh " + (m.id.empty() ? std::to_string(m.number) : m.id), b.lo, b.hi,
-                            c.fds.material, c.fds.where});
+    c.enclosures.push_back(
+        {"FDS mesh " + (m.id.empty() ? std::to_string(m.number) : m.id), b.lo, b.hi, c.fds.material, c.fds.where});
     for (const Obstruction& o : m.obstructions) {
       if (zero_thickness(o)) {
         note("FDS OBST '" + o.id + "' (mesh " + std::to_string(m.number) +
@@ -110,10 +108,8 @@ std::vector<GridField> fds_medium_fields(const Case& c, std::vector<std::string>
     case MediumSettings::FdsQuantity::OpticalDensity: req.quantity = MediumQuantity::OpticalDensity; break;
     case MediumSettings::FdsQuantity::Visibility: req.quantity = MediumQuantity::Visibility; break;
   }
-  if (!c.medium.frames.empty())
-    req.times = TimeSelection::list(c.medium.frames, 0.05, c.medium.interpolate);
-  else if (c.medium.frame_step > 0)
-    req.times = TimeSelection::every(c.medium.frame_step, 0.05, c.medium.interpolate);
+  if (!c.medium.frames.empty()) req.times = TimeSelection::list(c.medium.frames, 0.05, c.medium.interpolate);
+  else if (c.medium.frame_step > 0) req.times = TimeSelection::every(c.medium.frame_step, 0.05, c.medium.interpolate);
   req.conversion.target = c.medium.quantity;
   req.conversion.mass_extinction = c.medium.mass_extinction;
   req.conversion.visibility_factor = c.medium.visibility_factor;

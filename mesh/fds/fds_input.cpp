@@ -48,8 +48,9 @@ std::vector<std::string> read_vent_ids(const std::string& fds_path) {
     std::size_t e = p + 5;
     char quote = 0;
     for (; e < text.size(); ++e) {
-      if (quote) { if (text[e] == quote) quote = 0; }
-      else if (text[e] == '\'' || text[e] == '"') quote = text[e];
+      if (quote) {
+        if (text[e] == quote) quote = 0;
+      } else if (text[e] == '\'' || text[e] == '"') quote = text[e];
       else if (text[e] == '/') break;
     }
     const std::string body = text.substr(p + 5, e - p - 5);

@@ -42,8 +42,10 @@ RawSeries read_slice_series(const SliceEntry& e, const Mesh& m, MediumQuantity q
   const SliceFile header = read_slice_header(e.file);
   // SLCC and SLCF both list 0..IBAR etc. for a whole-mesh slice (SLCC index 0 = ghost cell).
   if (header.ijk != whole_mesh(m))
-    throw Error(ErrorCategory::InputFile, "3D slice covers only part of mesh " + std::to_string(m.number) +
-                                              " (indices differ from 0 IBAR 0 JBAR 0 KBAR)", {e.file});
+    throw Error(
+        ErrorCategory::InputFile,
+        "3D slice covers only part of mesh " + std::to_string(m.number) + " (indices differ from 0 IBAR 0 JBAR 0 KBAR)",
+        {e.file});
   const SliceFile times_only = read_slice_file(e.file, {std::size_t(-1)});  // checks every record, keeps none
   picks = pick_frames(times_only.times, sel, e.file);
   const SliceFile s = read_slice_file(e.file, frames_needed(picks));
@@ -89,8 +91,10 @@ RawSeries read_plot3d_series(const SmvCase& smv, const Mesh& m, MediumQuantity q
   if (entries.empty()) return r;
   for (std::size_t i = 0; i < entries.size(); ++i) {
     if (i > 0 && !(entries[i].first->time > r.times.back()))
-      throw Error(ErrorCategory::InputFile, "two PLOT3D files of mesh " + std::to_string(m.number) + " have time " +
-                                                std::to_string(r.times.back()) + " s", {entries[i].first->file});
+      throw Error(
+          ErrorCategory::InputFile,
+          "two PLOT3D files of mesh " + std::to_string(m.number) + " have time " + std::to_string(r.times.back()) + " s",
+          {entries[i].first->file});
     r.times.push_back(entries[i].first->time);
   }
   picks = pick_frames(r.times, sel, smv.path + " (PLOT3D files of mesh " + std::to_string(m.number) + ")");
@@ -112,7 +116,8 @@ RawSeries read_smoke3d_series(const SmvCase& smv, const Mesh& m, const TimeSelec
     if (e.density_file.empty() || e.size_file.empty()) continue;
     const Smoke3dDensity d = read_smoke3d_density(e.density_file, e.size_file);
     if (d.nodes != std::array<int, 3>{m.ibar + 1, m.jbar + 1, m.kbar + 1})
-      throw Error(ErrorCategory::InputFile, "3D smoke grid disagrees with mesh " + std::to_string(m.number), {e.density_file});
+      throw Error(ErrorCategory::InputFile, "3D smoke grid disagrees with mesh " + std::to_string(m.number),
+                  {e.density_file});
     RawSeries r;
     r.quantity = MediumQuantity::SootDensity;
     r.times = d.times;
@@ -129,7 +134,8 @@ std::string available_sources(const SmvCase& smv, int mesh) {
   s << "mesh " << mesh << " lists:";
   int n = 0;
   for (const auto& e : smv.slices)
-    if (e.mesh == mesh && e.ior == 0) s << (n++ ? "," : "") << " 3D " << (e.cell_centred ? "SLCC" : "SLCF") << " '" << e.label << "'";
+    if (e.mesh == mesh && e.ior == 0)
+      s << (n++ ? "," : "") << " 3D " << (e.cell_centred ? "SLCC" : "SLCF") << " '" << e.label << "'";
   for (const auto& e : smv.plot3d)
     if (e.mesh == mesh && n++ == 0) s << " PLOT3D";
   for (const auto& e : smv.smoke3d)
@@ -156,7 +162,8 @@ std::vector<std::uint8_t> solid_cell_mask(const Mesh& m) {
   for (const auto& o : m.obstructions)
     for (int k = o.ijk[4]; k < o.ijk[5]; ++k)
       for (int j = o.ijk[2]; j < o.ijk[3]; ++j)
-        for (int i = o.ijk[0]; i < o.ijk[1]; ++i) solid[std::size_t(i) + std::size_t(m.ibar) * (j + std::size_t(m.jbar) * k)] = 1;
+        for (int i = o.ijk[0]; i < o.ijk[1]; ++i)
+          solid[std::size_t(i) + std::size_t(m.ibar) * (j + std::size_t(m.jbar) * k)] = 1;
   return solid;
 }
 
@@ -166,7 +173,8 @@ MediumImport convert_series(const Mesh& m, const std::vector<double>& times, con
                             const MediumConversion& conv, const std::string& source_file);
 
 std::vector<MediumImport> import_fds_medium(const SmvCase& smv, const MediumRequest& req) {
-  if (!(req.conversion.mass_extinction > 0) || !(req.conversion.visibility_factor > 0) || !(req.conversion.max_visibility > 0))
+  if (!(req.conversion.mass_extinction > 0) || !(req.conversion.visibility_factor > 0) ||
+      !(req.conversion.max_visibility > 0))
     throw Error(ErrorCategory::CaseFile, "mass extinction, visibility factor and maximum visibility must be > 0");
   std::vector<MediumImport> out;
   for (const Mesh& m : smv.meshes) {
@@ -193,9 +201,10 @@ std::vector<MediumImport> import_fds_medium(const SmvCase& smv, const MediumRequ
       if (!raw.times.empty()) used = MediumSource::Smoke3dDensity;
     }
     if (used == MediumSource::Auto)
-      throw Error(ErrorCategory::InputFile, std::string("no ") + to_string(req.source) + " source of " + to_string(req.quantity) +
-                                                " for mesh " + std::to_string(m.number) + " (" + m.id + "); " +
-                                                available_sources(smv, m.number), {smv.path});
+      throw Error(ErrorCategory::InputFile,
+                  std::string("no ") + to_string(req.source) + " source of " + to_string(req.quantity) + " for mesh " +
+                      std::to_string(m.number) + " (" + m.id + "); " + available_sources(smv, m.number),
+                  {smv.path});
     MediumImport imp = convert_series(m, raw.times, raw.frames, raw.cell_centred, raw.quantity, picks, req.conversion,
                                       raw.files.empty() ? smv.path : raw.files.front());
     imp.source = used;

@@ -13,7 +13,8 @@ std::array<int, 3> read_dimensions(FortranFile& f, double bytes_per_node) {
     if (v < 2) f.fail("PLOT3D dimension " + std::to_string(v) + " is below 2 nodes", 4);
   if (double(d[0]) * d[1] * d[2] * bytes_per_node > double(f.size()))
     f.fail("PLOT3D dimensions " + std::to_string(d[0]) + "x" + std::to_string(d[1]) + "x" + std::to_string(d[2]) +
-               " need more bytes than the file has", 4);
+               " need more bytes than the file has",
+           4);
   return {d[0], d[1], d[2]};
 }
 
@@ -27,7 +28,8 @@ Plot3dSolution read_plot3d_solution(const std::string& path) {
   f.read_floats(4, "PLOT3D reference record (4 floats)");
   const std::size_t n = s.num_nodes();
   const auto all = f.read_floats(n * kPlot3dQuantities, "PLOT3D solution record");
-  for (int q = 0; q < kPlot3dQuantities; ++q) s.q[q].assign(all.begin() + std::ptrdiff_t(q * n), all.begin() + std::ptrdiff_t((q + 1) * n));
+  for (int q = 0; q < kPlot3dQuantities; ++q)
+    s.q[q].assign(all.begin() + std::ptrdiff_t(q * n), all.begin() + std::ptrdiff_t((q + 1) * n));
   if (!f.at_end()) f.fail("data after the PLOT3D solution record", f.position());
   return s;
 }
@@ -55,7 +57,8 @@ Plot3dGrid read_plot3d_grid(const std::string& path) {
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t at = 4 * (3 * n + i);
     g.iblank[i] = le_int32(r.bytes.data() + at);
-    if (g.iblank[i] != 0 && g.iblank[i] != 1) f.fail("PLOT3D IBLANK is neither 0 nor 1", r.payload_offset() + std::int64_t(at));
+    if (g.iblank[i] != 0 && g.iblank[i] != 1)
+      f.fail("PLOT3D IBLANK is neither 0 nor 1", r.payload_offset() + std::int64_t(at));
   }
   if (!f.at_end()) f.fail("data after the PLOT3D grid record", f.position());
   return g;

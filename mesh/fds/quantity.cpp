@@ -66,8 +66,7 @@ bool convert_medium_value(double v, MediumQuantity from, const MediumConversion&
       // FDS caps S at S_max; float32 output may sit a hair below it.
       if (v >= c.max_visibility * (1 - 1e-6))
         extinction = c.cap == VisibilityCap::Clear ? 0.0 : c.visibility_factor / c.max_visibility;
-      else
-        extinction = c.visibility_factor / v;
+      else extinction = c.visibility_factor / v;
       break;
   }
   out = c.target == MediumSettings::Quantity::Extinction ? extinction : extinction / c.mass_extinction;

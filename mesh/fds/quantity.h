@@ -38,9 +38,9 @@ const char* fds_units(MediumQuantity q);
 
 struct MediumConversion {
   MediumSettings::Quantity target = MediumSettings::Quantity::SootDensity;
-  double mass_extinction = 8700;     // m^2/kg, K_m (FDS default for SOOT)
-  double visibility_factor = 3;      // -, C (FDS default VISIBILITY_FACTOR)
-  double max_visibility = 30;        // m, S_max (FDS default MAXIMUM_VISIBILITY)
+  double mass_extinction = 8700;  // m^2/kg, K_m (FDS default for SOOT)
+  double visibility_factor = 3;   // -, C (FDS default VISIBILITY_FACTOR)
+  double max_visibility = 30;     // m, S_max (FDS default MAXIMUM_VISIBILITY)
   VisibilityCap cap = VisibilityCap::Clear;
 };
 

@@ -9,7 +9,7 @@ namespace vst::mesh::fds {
 namespace {
 
 constexpr std::size_t kLabelLength = 30;  // FDS CHARACTER(30) labels
-constexpr int kMaxIndex = 1 << 24;          // far above any FDS mesh; keeps index arithmetic in range
+constexpr int kMaxIndex = 1 << 24;        // far above any FDS mesh; keeps index arithmetic in range
 
 SliceFile read_header(FortranFile& f) {
   SliceFile s;
@@ -22,7 +22,8 @@ SliceFile read_header(FortranFile& f) {
   for (int a = 0; a < 3; ++a)
     if (ijk[2 * a] < 0 || ijk[2 * a + 1] < ijk[2 * a] || ijk[2 * a + 1] > kMaxIndex)
       f.fail("slice index range " + std::to_string(ijk[2 * a]) + ".." + std::to_string(ijk[2 * a + 1]) +
-                 " is empty or negative", at);
+                 " is empty or negative",
+             at);
   std::copy(ijk.begin(), ijk.end(), s.ijk.begin());
   // Bound the frame size by the file before anyone allocates a frame of it.
   const double n = double(s.ni()) * s.nj() * s.nk();
@@ -45,10 +46,11 @@ SliceFile read_slice_file(const std::string& path, const std::vector<std::size_t
     const std::int64_t at = f.position();
     const double t = f.read_floats(1, "slice time record")[0];
     if (!s.times.empty() && !(t > s.times.back()))
-      f.fail("slice time " + std::to_string(t) + " s does not increase (previous frame " +
-                 std::to_string(s.times.back()) + " s)", at);
-    const bool keep = wanted_frames.empty() ||
-                      std::find(wanted_frames.begin(), wanted_frames.end(), frame) != wanted_frames.end();
+      f.fail("slice time " + std::to_string(t) + " s does not increase (previous frame " + std::to_string(s.times.back()) +
+                 " s)",
+             at);
+    const bool keep =
+        wanted_frames.empty() || std::find(wanted_frames.begin(), wanted_frames.end(), frame) != wanted_frames.end();
     if (keep) {
       s.frames.push_back(f.read_floats(n, "slice data record"));
     } else {

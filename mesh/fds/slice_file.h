@@ -27,17 +27,18 @@ namespace vst::mesh::fds {
 struct SliceFile {
   std::string path;
   std::string label, short_label, units;
-  std::array<int, 6> ijk{};  // i1 i2 j1 j2 k1 k2 as in the header
-  std::vector<double> times;                  // s, strictly increasing
-  std::vector<std::vector<float>> frames;     // frames[f][(i-i1) + ni*((j-j1) + nj*(k-k1))]
-  std::vector<std::int64_t> frame_offsets;    // byte offset of each frame's time record
+  std::array<int, 6> ijk{};                 // i1 i2 j1 j2 k1 k2 as in the header
+  std::vector<double> times;                // s, strictly increasing
+  std::vector<std::vector<float>> frames;   // frames[f][(i-i1) + ni*((j-j1) + nj*(k-k1))]
+  std::vector<std::int64_t> frame_offsets;  // byte offset of each frame's time record
 
   int ni() const { return ijk[1] - ijk[0] + 1; }
   int nj() const { return ijk[3] - ijk[2] + 1; }
   int nk() const { return ijk[5] - ijk[4] + 1; }
   std::size_t values_per_frame() const { return std::size_t(ni()) * nj() * nk(); }
   float at(std::size_t frame, int i, int j, int k) const {  // header indices, as in the .smv
-    return frames[frame][std::size_t(i - ijk[0]) + std::size_t(ni()) * (std::size_t(j - ijk[2]) + std::size_t(nj()) * std::size_t(k - ijk[4]))];
+    return frames[frame][std::size_t(i - ijk[0]) +
+                         std::size_t(ni()) * (std::size_t(j - ijk[2]) + std::size_t(nj()) * std::size_t(k - ijk[4]))];
   }
 };
 

@@ -31,8 +31,8 @@ namespace vst::mesh::fds {
 struct Smoke3dFile {
   std::string path;
   int version = 0;
-  std::array<int, 3> nodes{};                 // IBAR+1, JBAR+1, KBAR+1
-  std::vector<double> times;                  // s, strictly increasing
+  std::array<int, 3> nodes{};                     // IBAR+1, JBAR+1, KBAR+1
+  std::vector<double> times;                      // s, strictly increasing
   std::vector<std::vector<std::uint8_t>> frames;  // decoded bytes per node, i fastest
   std::vector<std::int64_t> frame_offsets;        // byte offset of each frame's time record
   std::size_t num_nodes() const { return std::size_t(nodes[0]) * nodes[1] * nodes[2]; }
@@ -48,8 +48,8 @@ struct Smoke3dSizeRow {
 
 // Decodes one RLE record; fails (InputFile, file + offset) if it does not give exactly
 // `expected` bytes or a run is cut short.
-std::vector<std::uint8_t> decode_smoke3d_rle(const std::vector<char>& in, std::size_t expected,
-                                             const std::string& path, std::int64_t payload_offset);
+std::vector<std::uint8_t> decode_smoke3d_rle(const std::vector<char>& in, std::size_t expected, const std::string& path,
+                                             std::int64_t payload_offset);
 
 // Reads .s3d or .s3dd (the same layout). Only RLE version 0 is supported; another version
 // is NotImplemented.

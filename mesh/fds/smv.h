@@ -40,28 +40,28 @@ struct Box {
 };
 
 struct Obstruction {
-  std::string id;              // OBST ID, or FDS's made-up "OB_<mesh>_<n>"
-  int ordinal = 0;             // FDS's ordinal (input order)
-  int mesh = 0;                // 1-based mesh it belongs to (a straddling OBST appears per mesh)
-  std::array<int, 6> ijk{};    // node indices i1 i2 j1 j2 k1 k2: what FDS used
-  Box bounds;                  // exact: TRN coordinates of ijk
-  Box input_bounds;            // float line: the input XB clipped to the mesh, unsnapped
-  std::array<int, 6> surface_index{};       // 0-based into SmvCase::surfaces, faces -x +x -y +y -z +z
+  std::string id;                      // OBST ID, or FDS's made-up "OB_<mesh>_<n>"
+  int ordinal = 0;                     // FDS's ordinal (input order)
+  int mesh = 0;                        // 1-based mesh it belongs to (a straddling OBST appears per mesh)
+  std::array<int, 6> ijk{};            // node indices i1 i2 j1 j2 k1 k2: what FDS used
+  Box bounds;                          // exact: TRN coordinates of ijk
+  Box input_bounds;                    // float line: the input XB clipped to the mesh, unsnapped
+  std::array<int, 6> surface_index{};  // 0-based into SmvCase::surfaces, faces -x +x -y +y -z +z
   std::array<std::string, 6> surface_id{};
 };
 
 struct Vent {
-  int ordinal = 0;             // input order of the &VENT line (mesh-boundary patches: Smokeview's)
+  int ordinal = 0;  // input order of the &VENT line (mesh-boundary patches: Smokeview's)
   int mesh = 0;
   std::array<int, 6> ijk{};
-  Box bounds;                  // exact, from ijk and TRN
-  Box input_bounds;            // float line, unsnapped (the corridor burner: 0.75..1.25)
+  Box bounds;        // exact, from ijk and TRN
+  Box input_bounds;  // float line, unsnapped (the corridor burner: 0.75..1.25)
   int surface_index = 0;
-  std::string surface_id;      // "OPEN", "BURNER", "INERT", ...
-  std::string id;              // &VENT ID from the .fds input when known (see read_smv), else ""
-  int ior = 0;                 // ±1..±3 where written (real vents), else 0
-  bool open = false;           // surface OPEN: the boundary lets smoke and light out
-  bool exterior_patch = false; // one of Smokeview's NDUMMY mesh-wall patches, not a user vent
+  std::string surface_id;       // "OPEN", "BURNER", "INERT", ...
+  std::string id;               // &VENT ID from the .fds input when known (see read_smv), else ""
+  int ior = 0;                  // ±1..±3 where written (real vents), else 0
+  bool open = false;            // surface OPEN: the boundary lets smoke and light out
+  bool exterior_patch = false;  // one of Smokeview's NDUMMY mesh-wall patches, not a user vent
   // On a mesh face where another mesh abuts (two_mesh: MB='XMAX' also lands on mesh 1's x=1
   // face): FDS exchanges flow with the neighbour there, so it is no opening of the domain.
   bool faces_other_mesh = false;
@@ -69,12 +69,12 @@ struct Vent {
 
 struct Mesh {
   std::string id;
-  int number = 0;                       // 1-based
-  int ibar = 0, jbar = 0, kbar = 0;     // cells
-  Box pdim;                             // PDIM bounds
-  std::vector<double> x, y, z;          // node coordinates from TRNX/TRNY/TRNZ (IBAR+1, ...)
+  int number = 0;                    // 1-based
+  int ibar = 0, jbar = 0, kbar = 0;  // cells
+  Box pdim;                          // PDIM bounds
+  std::vector<double> x, y, z;       // node coordinates from TRNX/TRNY/TRNZ (IBAR+1, ...)
   std::vector<Obstruction> obstructions;
-  std::vector<Vent> vents;              // real vents first, then exterior patches
+  std::vector<Vent> vents;  // real vents first, then exterior patches
   Box bounds() const { return {{x.front(), y.front(), z.front()}, {x.back(), y.back(), z.back()}}; }
 };
 
@@ -87,30 +87,30 @@ struct OutputEntry {
 };
 
 struct SliceEntry : OutputEntry {
-  bool cell_centred = false;       // SLCC
+  bool cell_centred = false;  // SLCC
   std::array<int, 6> ijk{};
-  int slcf_index = 0;              // order of the &SLCF line in the input
-  int ior = 0;                     // plane normal 1/2/3, 0 = 3D
-  std::string slice_id;            // %ID if given
+  int slcf_index = 0;    // order of the &SLCF line in the input
+  int ior = 0;           // plane normal 1/2/3, 0 = 3D
+  std::string slice_id;  // %ID if given
   bool is_3d() const { return ior == 0 && ijk[0] != ijk[1] && ijk[2] != ijk[3] && ijk[4] != ijk[5]; }
 };
 
 struct Smoke3dEntry : OutputEntry {
-  double mass_extinction = -1;     // K_m from SMOKF3D (m^2/kg); -1 where not written (SMOKE3D)
-  std::string density_file;        // the .s3dd next to a soot .s3d, "" if absent on disk
-  std::string size_file;           // the .s3d.sz, "" if absent on disk
+  double mass_extinction = -1;  // K_m from SMOKF3D (m^2/kg); -1 where not written (SMOKE3D)
+  std::string density_file;     // the .s3dd next to a soot .s3d, "" if absent on disk
+  std::string size_file;        // the .s3d.sz, "" if absent on disk
 };
 
 struct Plot3dEntry {
   std::string file;
   int mesh = 0;
-  double time = 0;                 // s, from the file name (the PL3D line drops zero padding)
+  double time = 0;                        // s, from the file name (the PL3D line drops zero padding)
   std::array<OutputEntry, 5> quantities;  // label, short label, units of q[0..4]
   int line = 0;
 };
 
 struct BoundaryEntry : OutputEntry {
-  bool cell_centred = false;       // BNDC
+  bool cell_centred = false;  // BNDC
 };
 
 struct Surface {
@@ -118,7 +118,7 @@ struct Surface {
 };
 
 struct SmvCase {
-  std::string path, directory;     // the .smv and its folder
+  std::string path, directory;  // the .smv and its folder
   std::string chid, fds_version, input_file;
   std::vector<Surface> surfaces;
   std::vector<Mesh> meshes;
@@ -129,7 +129,7 @@ struct SmvCase {
   std::vector<std::string> xyz_files;  // per mesh, "" where none
   double t_begin = 0, t_end = 0;       // TIMES
 
-  const Mesh& mesh(int number) const;  // 1-based; throws InputFile if absent
+  const Mesh& mesh(int number) const;    // 1-based; throws InputFile if absent
   std::vector<Vent> open_vents() const;  // user OPEN vents of all meshes, less those facing another mesh
 };
 

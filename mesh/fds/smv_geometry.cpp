@@ -72,7 +72,8 @@ void parse_trn(SmvLines& in, int axis, SmvCase& c) {
   const char* name = axis == 0 ? "TRNX" : axis == 1 ? "TRNY" : "TRNZ";
   Mesh& m = current_mesh(in, c, name);
   const auto noc = numbers(in, 1, std::string(name) + " control-point count");
-  if (noc[0] < 0 || noc[0] > 1e6 || noc[0] != std::floor(noc[0])) in.fail(std::string(name) + " control-point count is not a count");
+  if (noc[0] < 0 || noc[0] > 1e6 || noc[0] != std::floor(noc[0]))
+    in.fail(std::string(name) + " control-point count is not a count");
   for (int k = 0; k < int(noc[0]); ++k) numbers(in, 3, std::string(name) + " control point (ideriv cc pc)");
   std::vector<double>& nodes = axis == 0 ? m.x : axis == 1 ? m.y : m.z;
   nodes.clear();
@@ -154,11 +155,13 @@ void finish_geometry(const SmvLines& in, SmvCase& c) {
   auto surface_id = [&](int index, const std::string& what) {
     if (index < 0 || index >= int(c.surfaces.size()))
       in.fail_at(what + " surface index " + std::to_string(index) + " is not in the SURFACE list of " +
-                     std::to_string(c.surfaces.size()), 0);
+                     std::to_string(c.surfaces.size()),
+                 0);
     return c.surfaces[std::size_t(index)].id;
   };
   for (Mesh& m : c.meshes) {
-    if (m.x.size() != std::size_t(m.ibar) + 1 || m.y.size() != std::size_t(m.jbar) + 1 || m.z.size() != std::size_t(m.kbar) + 1)
+    if (m.x.size() != std::size_t(m.ibar) + 1 || m.y.size() != std::size_t(m.jbar) + 1 ||
+        m.z.size() != std::size_t(m.kbar) + 1)
       in.fail_at("mesh " + std::to_string(m.number) + " (" + m.id + ") lacks its TRNX/TRNY/TRNZ node coordinates", 0);
     for (Obstruction& o : m.obstructions) {
       o.bounds = exact_bounds(m, o.ijk);
@@ -186,11 +189,10 @@ void finish_geometry(const SmvLines& in, SmvCase& c) {
         for (int a = 0; a < 3; ++a) {
           if (a == axis)
             inside = inside && v.bounds.lo[a] > ob.lo[a] - eps && v.bounds.lo[a] < ob.hi[a] + eps &&
-                     // the plane must be interior to, or a face shared with, the other mesh
-                     (std::abs(v.bounds.lo[a] - ob.lo[a]) < eps || std::abs(v.bounds.lo[a] - ob.hi[a]) < eps ||
-                      (v.bounds.lo[a] > ob.lo[a] && v.bounds.lo[a] < ob.hi[a]));
-          else
-            inside = inside && v.bounds.lo[a] > ob.lo[a] - eps && v.bounds.hi[a] < ob.hi[a] + eps;
+                // the plane must be interior to, or a face shared with, the other mesh
+                (std::abs(v.bounds.lo[a] - ob.lo[a]) < eps || std::abs(v.bounds.lo[a] - ob.hi[a]) < eps ||
+                 (v.bounds.lo[a] > ob.lo[a] && v.bounds.lo[a] < ob.hi[a]));
+          else inside = inside && v.bounds.lo[a] > ob.lo[a] - eps && v.bounds.hi[a] < ob.hi[a] + eps;
         }
         if (inside) v.faces_other_mesh = true;
       }

@@ -14,7 +14,7 @@ public:
 
   const std::string& path() const { return path_; }
   bool at_end() const { return pos_ >= lines_.size(); }
-  int line_number() const { return int(pos_); }   // 1-based number of the line last taken
+  int line_number() const { return int(pos_); }  // 1-based number of the line last taken
   const std::string& peek() const { return lines_[pos_]; }
   // The next line; fails naming `what` if the file ends first.
   const std::string& next(const std::string& what);

@@ -15,7 +15,8 @@ std::string resolve(const SmvCase& c, const std::string& name) {
 int mesh_number(SmvLines& in, const SmvCase& c, const std::string& token, const std::string& keyword) {
   const int m = to_int(in, token, keyword + " mesh number");
   if (m < 1 || m > int(c.meshes.size()))
-    in.fail(keyword + " names mesh " + std::to_string(m) + ", but " + std::to_string(c.meshes.size()) + " GRID entries precede it");
+    in.fail(keyword + " names mesh " + std::to_string(m) + ", but " + std::to_string(c.meshes.size()) +
+            " GRID entries precede it");
   return m;
 }
 

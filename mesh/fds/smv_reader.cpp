@@ -12,8 +12,8 @@ namespace vst::mesh::fds {
 
 const Mesh& SmvCase::mesh(int number) const {
   if (number < 1 || number > int(meshes.size()))
-    throw Error(ErrorCategory::InputFile, "no mesh " + std::to_string(number) + " (the case has " +
-                                              std::to_string(meshes.size()) + ")", {path});
+    throw Error(ErrorCategory::InputFile,
+                "no mesh " + std::to_string(number) + " (the case has " + std::to_string(meshes.size()) + ")", {path});
   return meshes[std::size_t(number - 1)];
 }
 
@@ -38,7 +38,8 @@ SmvCase read_smv(const std::string& path) {
       {"CHID", [&](const std::string&) { one_line(c.chid, "CHID value"); }},
       {"FDSVERSION", [&](const std::string&) { one_line(c.fds_version, "FDSVERSION value"); }},
       {"INPF", [&](const std::string&) { one_line(c.input_file, "INPF file name"); }},
-      {"TIMES", [&](const std::string&) {
+      {"TIMES",
+       [&](const std::string&) {
          const auto v = numbers(in, 2, "TIMES line");
          c.t_begin = v[0];
          c.t_end = v[1];
@@ -51,7 +52,8 @@ SmvCase read_smv(const std::string& path) {
       {"TRNZ", [&](const std::string&) { parse_trn(in, 2, c); }},
       {"OBST", [&](const std::string&) { parse_obst(in, c); }},
       {"VENT", [&](const std::string&) { parse_vent(in, c); }},
-      {"XYZ", [&](const std::string&) {
+      {"XYZ",
+       [&](const std::string&) {
          std::string f;
          one_line(f, "XYZ file name");
          c.xyz_files.push_back((std::filesystem::path(c.directory) / f).string());

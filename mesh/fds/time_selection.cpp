@@ -28,8 +28,8 @@ FramePick resolve(const std::vector<double>& ft, double t, const TimeSelection& 
   }
   std::ostringstream m;
   m << "no frame at t = " << t << " s within " << sel.tolerance << " s"
-    << (sel.interpolate ? " and it is outside the range for interpolation" : "") << "; the file has "
-    << range_text(ft) << " (nearest " << ft[nearest] << " s)";
+    << (sel.interpolate ? " and it is outside the range for interpolation" : "") << "; the file has " << range_text(ft)
+    << " (nearest " << ft[nearest] << " s)";
   throw Error(ErrorCategory::InputFile, m.str(), {file});
 }
 

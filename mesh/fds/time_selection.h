@@ -37,7 +37,7 @@ struct TimeSelection {
 
 // One output time as a blend of two stored frames: value = (1-w) f[lo] + w f[hi].
 struct FramePick {
-  double time = 0;       // s: the frame's own time when matched, the requested one when interpolated
+  double time = 0;  // s: the frame's own time when matched, the requested one when interpolated
   std::size_t lo = 0, hi = 0;
   double w = 0;
 };

@@ -34,7 +34,10 @@ namespace {
 struct Polyhedron {
   std::vector<glm::dvec3> points;
   std::vector<std::uint32_t> face_end;
-  void clear() { points.clear(); face_end.clear(); }
+  void clear() {
+    points.clear();
+    face_end.clear();
+  }
   bool empty() const { return face_end.empty(); }
   std::size_t begin(std::size_t f) const { return f ? face_end[f - 1] : 0; }
   // Closes the face started at `first`; polygons clipped to fewer than 3 points are dropped.
@@ -75,15 +78,15 @@ struct SplitScratch {
 };
 
 struct SplitResult {
-  bool cut = false;         // both sides non-empty
-  glm::dvec3 on_plane{0};   // a point on the plane (valid if cut)
+  bool cut = false;        // both sides non-empty
+  glm::dvec3 on_plane{0};  // a point on the plane (valid if cut)
 };
 
 // Splits `in` by the plane x[axis] = value into `below` (x[axis] <= value) and `above`
 // (>= value); either output may be null. The cap of a side is built only if requested: an
 // uncapped side is open at the plane and its volume must be taken with r on the plane.
-SplitResult split(const Polyhedron& in, int axis, double value, Polyhedron* below, bool cap_below,
-                  Polyhedron* above, bool cap_above, SplitScratch& s) {
+SplitResult split(const Polyhedron& in, int axis, double value, Polyhedron* below, bool cap_below, Polyhedron* above,
+                  bool cap_above, SplitScratch& s) {
   if (below) below->clear();
   if (above) above->clear();
   SplitResult result;
@@ -168,10 +171,10 @@ SplitResult split(const Polyhedron& in, int axis, double value, Polyhedron* belo
 
 struct TetPieces {
   std::vector<std::pair<std::size_t, double>> cells;  // (flat cell index, overlap volume m^3)
-  double volume = 0;       // determinant volume, m^3
-  double outside = 0;      // part outside the grid
-  double solid = 0;        // part in solid cells
-  double clipped_sum = 0;  // sum of all pieces, for the round-off check
+  double volume = 0;                                  // determinant volume, m^3
+  double outside = 0;                                 // part outside the grid
+  double solid = 0;                                   // part in solid cells
+  double clipped_sum = 0;                             // sum of all pieces, for the round-off check
 };
 
 class TetSweeper {
@@ -187,7 +190,9 @@ public:
   }
 
 private:
-  struct Level { Polyhedron rest, remainder, piece; };
+  struct Level {
+    Polyhedron rest, remainder, piece;
+  };
 
   void add_piece(double vol, bool outside, std::size_t cell, TetPieces& out) {
     // A sliver cut within round-off of a vertex can come out at -1e-30 m^3; a volume is never
@@ -260,7 +265,11 @@ double tet_box_overlap_volume(const glm::dvec3& a, const glm::dvec3& b, const gl
     return std::abs(signed_volume6(a, b, c, d)) / 6;  // inside: no clipping, no round-off
 
   // Only the planes that pass through the tet's bounding box cut it.
-  struct Plane { int axis; double value; bool keep_above; };
+  struct Plane {
+    int axis;
+    double value;
+    bool keep_above;
+  };
   Plane planes[6];
   int count = 0;
   for (int k = 0; k < 3; ++k)
@@ -314,7 +323,8 @@ std::vector<std::vector<double>> map_field_to_tets(const TetMesh& mesh, const Gr
         [&](TetSweeper& sweeper, std::int64_t i) {
           const auto& t = mesh.tets[start + std::size_t(i)];
           sweeper.sweep({mesh.points[std::size_t(t[0])], mesh.points[std::size_t(t[1])], mesh.points[std::size_t(t[2])],
-                         mesh.points[std::size_t(t[3])]}, pieces[std::size_t(i)]);
+                         mesh.points[std::size_t(t[3])]},
+                        pieces[std::size_t(i)]);
           const TetPieces& p = pieces[std::size_t(i)];
           for (std::size_t f = 0; f < num_frames; ++f) {
             double integral = 0;
@@ -381,7 +391,8 @@ bool cell_range(const std::vector<double>& x, double lo, double hi, int& first, 
 }  // namespace
 
 std::array<double, 2> FieldRangeQuery::range(const glm::dvec3& lo, const glm::dvec3& hi) const {
-  for (int k = 0; k < 3; ++k) require(std::isfinite(lo[k]) && std::isfinite(hi[k]) && lo[k] <= hi[k], "query box is finite and ordered");
+  for (int k = 0; k < 3; ++k)
+    require(std::isfinite(lo[k]) && std::isfinite(hi[k]) && lo[k] <= hi[k], "query box is finite and ordered");
   int i0, i1, j0, j1, k0, k1;
   if (!cell_range(field_.x, lo.x, hi.x, i0, i1) || !cell_range(field_.y, lo.y, hi.y, j0, j1) ||
       !cell_range(field_.z, lo.z, hi.z, k0, k1))

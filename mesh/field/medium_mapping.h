@@ -16,9 +16,9 @@ namespace vst::mesh {
 struct MappingReport {
   double max_uncovered_fraction = 0;  // largest fraction of a tet's volume outside the grid
   std::size_t tets_partly_outside = 0;
-  double max_solid_fraction = 0;      // largest fraction of a tet's volume in solid cells
+  double max_solid_fraction = 0;  // largest fraction of a tet's volume in solid cells
   std::size_t tets_touching_solid = 0;
-  std::size_t degenerate_tets = 0;    // zero volume: average set to 0
+  std::size_t degenerate_tets = 0;  // zero volume: average set to 0
   // |∫tets - ∫grid∩domain| / ∫grid∩domain, frame max: ∫tets = Σ_t avg_t |T| in tet order,
   // ∫grid∩domain = Σ_c f_c W_c in cell order with W_c = Σ_t |T ∩ c| (solid cells excluded).
   double integral_rel_error = 0;
@@ -36,8 +36,8 @@ std::vector<std::vector<double>> map_field_to_tets(const TetMesh& mesh, const Gr
 
 // Exact volume of the intersection of tet (a,b,c,d) (either orientation) with the box
 // [lo, hi], up to round-off (~1e-16 relative to the tet); 0 for an empty or flat box.
-double tet_box_overlap_volume(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
-                              const glm::dvec3& d, const glm::dvec3& lo, const glm::dvec3& hi);
+double tet_box_overlap_volume(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d,
+                              const glm::dvec3& lo, const glm::dvec3& hi);
 
 // Largest and smallest cell value (over all frames) of the cells that overlap [lo, hi]:
 // the refinement criterion's query. Precomputes a per-cell max/min over frames. A cell that

@@ -125,8 +125,7 @@ struct FaceOrientation {
   int parity;
 };
 
-FaceOrientation face_orientation(const TetMesh& m, const std::array<std::int32_t, 4>& v, int face,
-                                 const glm::dvec3& p) {
+FaceOrientation face_orientation(const TetMesh& m, const std::array<std::int32_t, 4>& v, int face, const glm::dvec3& p) {
   int f[3] = {v[kOutward[face][0]], v[kOutward[face][1]], v[kOutward[face][2]]};
   const int inversions = (f[0] > f[1]) + (f[0] > f[2]) + (f[1] > f[2]);
   std::sort(f, f + 3);
@@ -143,8 +142,7 @@ TetWalker::TetWalker(const TetMesh& mesh) : mesh_(mesh) {
   const std::size_t n = mesh.tets.size();
   if (mesh.neighbors.size() != n)
     throw Error(ErrorCategory::Internal, "tet walker: mesh has no connectivity (call build_connectivity)");
-  if (n >= (std::size_t(1) << 29))
-    throw Error(ErrorCategory::Internal, "tet walker: more than 2^29 tets");
+  if (n >= (std::size_t(1) << 29)) throw Error(ErrorCategory::Internal, "tet walker: more than 2^29 tets");
   records_.resize(n);
   for (std::size_t t = 0; t < n; ++t) {
     records_[t].v = mesh.tets[t];
@@ -181,9 +179,7 @@ TetWalker::TetWalker(const TetMesh& mesh) : mesh_(mesh) {
   for (int a = 0; a < 3; ++a) dims_[a] = int(std::clamp(std::ceil(extent[a] / h), 1.0, 2048.0));
   cell_ = extent / glm::dvec3(dims_);
   const std::size_t num_buckets = std::size_t(dims_.x) * dims_.y * dims_.z;
-  auto axis_index = [&](int a, double x) {
-    return std::clamp(int(std::floor((x - lo_[a]) / cell_[a])), 0, dims_[a] - 1);
-  };
+  auto axis_index = [&](int a, double x) { return std::clamp(int(std::floor((x - lo_[a]) / cell_[a])), 0, dims_[a] - 1); };
   auto for_each_bucket = [&](std::size_t t, auto&& fn) {
     glm::dvec3 blo = mesh.points[mesh.tets[t][0]], bhi = blo;
     for (int i = 1; i < 4; ++i) {

@@ -63,9 +63,9 @@ enum class WalkEnd : std::uint8_t {
 
 struct WalkResult {
   std::vector<RaySegment> segments;  // empty for the visitor forms
-  std::int32_t exit_face = -1;  // boundary face index where the ray leaves (-1: did not leave)
-  double t_exit = 0;            // m, where the walk ended (boundary hit, t_max or visitor stop)
-  bool ok = false;              // false for Outside and Failed
+  std::int32_t exit_face = -1;       // boundary face index where the ray leaves (-1: did not leave)
+  double t_exit = 0;                 // m, where the walk ended (boundary hit, t_max or visitor stop)
+  bool ok = false;                   // false for Outside and Failed
   WalkEnd end = WalkEnd::Outside;
   std::uint32_t recoveries = 0;  // re-locations this walk needed (0 on a valid mesh)
 };
@@ -132,37 +132,36 @@ public:
 
   // Walks from `origin` along `dir` (normalised internally) up to distance t_max.
   // start_tet (if >= 0) should contain origin; otherwise (or if it does not) it is located.
-  WalkResult walk(const glm::dvec3& origin, const glm::dvec3& dir,
-                  double t_max = std::numeric_limits<double>::infinity(),
+  WalkResult walk(const glm::dvec3& origin, const glm::dvec3& dir, double t_max = std::numeric_limits<double>::infinity(),
                   std::int32_t start_tet = -1) const;
 
   // Allocation-free form: visit(segment) returns false to stop early. Returns like walk()
   // without the segment list. The template avoids std::function in the inner loop.
   template <class Visit>
-    requires std::predicate<Visit&, const RaySegment&>
-  WalkResult walk(const glm::dvec3& origin, const glm::dvec3& dir, double t_max,
-                  std::int32_t start_tet, Visit&& visit) const {
+  requires std::predicate<Visit&, const RaySegment&> WalkResult walk(const glm::dvec3& origin, const glm::dvec3& dir,
+                                                                     double t_max, std::int32_t start_tet, Visit&& visit)
+  const {
     TetWalk w = start(origin, dir, t_max, start_tet);
     return drive(w, visit);
   }
-  WalkResult walk(const glm::dvec3& origin, const glm::dvec3& dir, double t_max,
-                  std::int32_t start_tet, const std::function<bool(const RaySegment&)>& visit) const;
+  WalkResult walk(const glm::dvec3& origin, const glm::dvec3& dir, double t_max, std::int32_t start_tet,
+                  const std::function<bool(const RaySegment&)>& visit) const;
 
   // Starts a walk on boundary face b going inward (shadow rays and rays from patches). The
   // point should lie on face b; a dir that does not point into the fluid gives Outside.
   WalkResult walk_from_boundary(std::int32_t b, const glm::dvec3& point, const glm::dvec3& dir,
                                 double t_max = std::numeric_limits<double>::infinity()) const;
   template <class Visit>
-    requires std::predicate<Visit&, const RaySegment&>
-  WalkResult walk_from_boundary(std::int32_t b, const glm::dvec3& point, const glm::dvec3& dir,
-                                double t_max, Visit&& visit) const {
+  requires std::predicate<Visit&, const RaySegment&> WalkResult walk_from_boundary(std::int32_t b, const glm::dvec3& point,
+                                                                                   const glm::dvec3& dir, double t_max,
+                                                                                   Visit&& visit)
+  const {
     TetWalk w = start_from_boundary(b, point, dir, t_max);
     return drive(w, visit);
   }
 
   // The cursor forms behind walk() and walk_from_boundary().
-  TetWalk start(const glm::dvec3& origin, const glm::dvec3& dir,
-                double t_max = std::numeric_limits<double>::infinity(),
+  TetWalk start(const glm::dvec3& origin, const glm::dvec3& dir, double t_max = std::numeric_limits<double>::infinity(),
                 std::int32_t start_tet = -1) const;
   TetWalk start_from_boundary(std::int32_t b, const glm::dvec3& point, const glm::dvec3& dir,
                               double t_max = std::numeric_limits<double>::infinity()) const;

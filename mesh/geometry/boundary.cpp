@@ -123,7 +123,8 @@ std::size_t merge_near_duplicates(ExactBoundary& e) {
 // (lexicographic; unreferenced points dropped) and triangles ordered by their renumbered
 // corners (each rotated to start at its lowest corner, orientation kept). Returns the old
 // index of each triangle in the new order.
-std::vector<std::size_t> canonical_order(std::vector<glm::dvec3>& points, std::vector<std::array<std::int32_t, 3>>& triangles) {
+std::vector<std::size_t> canonical_order(std::vector<glm::dvec3>& points,
+                                         std::vector<std::array<std::int32_t, 3>>& triangles) {
   std::vector<char> used(points.size(), 0);
   for (const auto& t : triangles)
     for (const std::int32_t v : t) used[std::size_t(v)] = 1;
@@ -205,8 +206,7 @@ BoundarySurface build_boundary(const Case& c) {
   // Step 2: constraints. Group borders are constrained edges and patch borders (both maps
   // given, so CGAL neither flips nor smooths across them); bending border vertices are fixed.
   auto constrained = m.add_property_map<Edge, bool>("e:constrained", false).first;
-  for (const Edge e : m.edges())
-    constrained[e] = group[m.face(m.halfedge(e, 0))] != group[m.face(m.halfedge(e, 1))];
+  for (const Edge e : m.edges()) constrained[e] = group[m.face(m.halfedge(e, 0))] != group[m.face(m.halfedge(e, 1))];
   auto fixed = m.add_property_map<Vertex, bool>("v:fixed", false).first;
   for (const Vertex v : m.vertices()) fixed[v] = is_fixed_corner(m, v, constrained);
 
@@ -251,8 +251,9 @@ BoundarySurface build_boundary(const Case& c) {
 
   const double volume = divergence_volume(out.points, out.triangles);
   if (!(std::abs(volume - exact.volume) <= kVolumeTolerance * exact.volume))
-    throw Error(ErrorCategory::Geometry, "remeshing the boundary changed the fluid volume from " +
-                                             std::to_string(exact.volume) + " to " + std::to_string(volume) + " m^3");
+    throw Error(ErrorCategory::Geometry,
+                "remeshing the boundary changed the fluid volume from " + std::to_string(exact.volume) + " to " +
+                    std::to_string(volume) + " m^3");
   return out;
 }
 

@@ -19,8 +19,8 @@ struct BoundarySurface {
   std::vector<std::int32_t> triangle_material;         // index into Case::materials
   std::vector<std::int32_t> triangle_region;           // index into Case::surfaces, or -1
   std::vector<std::int32_t> triangle_surface;          // connected planar group id
-  double exact_volume = 0;  // m^3, fluid volume of the exact (pre-remeshing) boundary
-  double exact_area = 0;    // m^2, boundary area of the exact surface
+  double exact_volume = 0;                             // m^3, fluid volume of the exact (pre-remeshing) boundary
+  double exact_area = 0;                               // m^2, boundary area of the exact surface
 };
 
 // Builds the boundary from the case's enclosures, obstructions, geometry files and surface

@@ -49,9 +49,7 @@ struct FaceOrigin {
 using OriginMap = ExactMesh::Property_map<Face, FaceOrigin>;
 constexpr const char* kOriginProperty = "f:vst_origin";
 
-OriginMap origin_map(ExactMesh& m) {
-  return m.add_property_map<Face, FaceOrigin>(kOriginProperty, FaceOrigin{}).first;
-}
+OriginMap origin_map(ExactMesh& m) { return m.add_property_map<Face, FaceOrigin>(kOriginProperty, FaceOrigin{}).first; }
 
 // An input solid: a box or a triangle-mesh file, with the text naming it in messages.
 struct Source {
@@ -85,8 +83,7 @@ ExactMesh box_mesh(const Point& lo, const Point& hi, std::int32_t source) {
     v[i] = m.add_vertex(Point((i & 1) ? hi.x() : lo.x(), (i & 2) ? hi.y() : lo.y(), (i & 4) ? hi.z() : lo.z()));
   // Corner i has bit 0 = x, bit 1 = y, bit 2 = z. Each quad is counter-clockwise seen from
   // outside, so the right-hand normals point out of the box.
-  constexpr int kQuads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
-                                {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  constexpr int kQuads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
   OriginMap origin = origin_map(m);
   for (const auto& q : kQuads) {
     origin[m.add_face(v[q[0]], v[q[1]], v[q[2]])] = {source, -1};
@@ -113,21 +110,17 @@ ExactMesh file_mesh(const GeometryFile& g, std::int32_t source, const std::strin
   OriginMap origin = origin_map(m);
   for (const auto& t : triangles) {
     const Face f = m.add_face(v[t[0]], v[t[1]], v[t[2]]);
-    if (f == ExactMesh::null_face())
-      throw Error(ErrorCategory::Geometry, label + " is not a manifold surface", g.where);
+    if (f == ExactMesh::null_face()) throw Error(ErrorCategory::Geometry, label + " is not a manifold surface", g.where);
     origin[f] = {source, -1};
   }
-  if (!CGAL::is_closed(m))
-    throw Error(ErrorCategory::Geometry, label + " is not closed", g.where);
+  if (!CGAL::is_closed(m)) throw Error(ErrorCategory::Geometry, label + " is not closed", g.where);
   // Corefinement requires inputs free of self-intersections (PMP manual, corefinement
   // preconditions); a self-intersecting solid has no well-defined inside either.
-  if (PMP::does_self_intersect(m))
-    throw Error(ErrorCategory::Geometry, label + " intersects itself", g.where);
+  if (PMP::does_self_intersect(m)) throw Error(ErrorCategory::Geometry, label + " intersects itself", g.where);
   return m;
 }
 
-std::int32_t material_of(const Case& c, const std::string& name, const std::string& label,
-                         const SourceLocation& where) {
+std::int32_t material_of(const Case& c, const std::string& name, const std::string& label, const SourceLocation& where) {
   const int m = c.material_index(name);
   if (m < 0) throw Error(ErrorCategory::CaseFile, label + ": material '" + name + "' is not defined", where);
   return m;
@@ -136,9 +129,8 @@ std::int32_t material_of(const Case& c, const std::string& name, const std::stri
 void combine(ExactMesh& domain, ExactMesh& part, bool subtract, const Source& source) {
   OriginTracker tracker;
   origin_map(part);
-  const bool ok = subtract
-                      ? PMP::corefine_and_compute_difference(domain, part, domain, PMP::parameters::visitor(tracker))
-                      : PMP::corefine_and_compute_union(domain, part, domain, PMP::parameters::visitor(tracker));
+  const bool ok = subtract ? PMP::corefine_and_compute_difference(domain, part, domain, PMP::parameters::visitor(tracker))
+                           : PMP::corefine_and_compute_union(domain, part, domain, PMP::parameters::visitor(tracker));
   // CGAL reports false when the result would not be a 2-manifold, e.g. two solids touching
   // along an edge or at a single vertex only.
   if (!ok)

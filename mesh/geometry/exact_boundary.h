@@ -22,9 +22,9 @@ struct ExactSurfaceGroup {
 };
 
 struct ExactBoundary {
-  std::vector<glm::dvec3> points;                    // exact points rounded to double
+  std::vector<glm::dvec3> points;                      // exact points rounded to double
   std::vector<std::array<std::int32_t, 3>> triangles;  // outward (out of the fluid)
-  std::vector<std::int32_t> triangle_group;          // index into groups
+  std::vector<std::int32_t> triangle_group;            // index into groups
   std::vector<ExactSurfaceGroup> groups;
   double volume = 0;  // m^3, PMP::volume of the exact surface, rounded once
   double area = 0;    // m^2, PMP::area of the exact surface

@@ -111,11 +111,10 @@ std::vector<char> error_bytes(const Error& e) {
   } catch (const std::exception& e) {
     status = 2;
     payload.assign(e.what(), e.what() + std::strlen(e.what()));
-  } catch (...) {
-    status = 2;
-  }
+  } catch (...) { status = 2; }
   const std::uint64_t size = payload.size();
-  const bool ok = write_all(fd, &status, 1) && write_all(fd, &size, sizeof size) && write_all(fd, payload.data(), payload.size());
+  const bool ok =
+      write_all(fd, &status, 1) && write_all(fd, &size, sizeof size) && write_all(fd, payload.data(), payload.size());
   std::fflush(nullptr);
   // _exit: no atexit handlers or static destructors of the parent's copy run in the child.
   ::_exit(ok ? 0 : 1);
@@ -147,8 +146,7 @@ std::vector<char> call_isolated(const std::function<std::vector<char>()>& work, 
   ::close(fds[0]);
   int wstatus = 0;
   if (!finished) ::kill(pid, SIGKILL);
-  while (::waitpid(pid, &wstatus, 0) < 0 && errno == EINTR) {
-  }
+  while (::waitpid(pid, &wstatus, 0) < 0 && errno == EINTR) {}
   if (!finished) {
     char limit[32];
     std::snprintf(limit, sizeof limit, "%g s", time_limit_s);
@@ -156,8 +154,9 @@ std::vector<char> call_isolated(const std::function<std::vector<char>()>& work, 
   }
   if (WIFSIGNALED(wstatus)) {
     const int sig = WTERMSIG(wstatus);
-    throw Error(crash_category, what + " crashed (signal " + std::to_string(sig) + (sig == SIGABRT ? ", an internal assertion failed" : "") +
-                                    "; the library's message, if any, is printed above)");
+    throw Error(crash_category,
+                what + " crashed (signal " + std::to_string(sig) + (sig == SIGABRT ? ", an internal assertion failed" : "") +
+                    "; the library's message, if any, is printed above)");
   }
 
   // Parse the reply; anything short of a complete one means the child died early.
@@ -170,7 +169,8 @@ std::vector<char> call_isolated(const std::function<std::vector<char>()>& work, 
   };
   std::uint8_t status = 0;
   std::uint64_t size = 0;
-  if (!WIFEXITED(wstatus) || WEXITSTATUS(wstatus) != 0 || !take(&status, 1) || !take(&size, sizeof size) || bytes.size() - at != size)
+  if (!WIFEXITED(wstatus) || WEXITSTATUS(wstatus) != 0 || !take(&status, 1) || !take(&size, sizeof size) ||
+      bytes.size() - at != size)
     throw Error(crash_category, what + " ended without a result (exit status " + std::to_string(WEXITSTATUS(wstatus)) + ")");
   std::vector<char> payload(bytes.begin() + std::ptrdiff_t(at), bytes.end());
   if (status == 1) rethrow_error(payload);

@@ -105,7 +105,8 @@ std::vector<std::vector<std::int32_t>> cut_surface(const TetMesh& m, const std::
 
   // Step 2: connected pieces of each cell, ordered by cell then first face (deterministic).
   std::vector<std::int32_t> sorted = faces;
-  std::sort(sorted.begin(), sorted.end(), [&](auto a, auto b) { return std::pair(cell_of[a], a) < std::pair(cell_of[b], b); });
+  std::sort(sorted.begin(), sorted.end(),
+            [&](auto a, auto b) { return std::pair(cell_of[a], a) < std::pair(cell_of[b], b); });
   std::unordered_map<std::int32_t, std::int32_t> piece_of;
   std::vector<double> piece_area;
   for (auto seed : sorted) {
@@ -146,14 +147,16 @@ std::vector<std::vector<std::int32_t>> cut_surface(const TetMesh& m, const std::
       if (find(piece_of[b]) != smallest) continue;
       for (int i = 0; i < 3; ++i) {
         const auto nb = graph.neighbour[b][i];
-        if (surface_of[nb] == surface && find(piece_of[nb]) != smallest) border[find(piece_of[nb])] += graph.edge_length[b][i];
+        if (surface_of[nb] == surface && find(piece_of[nb]) != smallest)
+          border[find(piece_of[nb])] += graph.edge_length[b][i];
       }
     }
     if (border.empty()) {
       stuck[smallest] = true;
       continue;
     }
-    const auto into = std::max_element(border.begin(), border.end(), [](auto& a, auto& b) { return a.second < b.second; })->first;
+    const auto into =
+        std::max_element(border.begin(), border.end(), [](auto& a, auto& b) { return a.second < b.second; })->first;
     parent[smallest] = into;
     piece_area[into] += piece_area[smallest];
   }
@@ -172,8 +175,9 @@ void build_patches(TetMesh& mesh, const BoundarySurface& boundary, const Case& c
   if (!(patch_size > 0)) throw Error(ErrorCategory::CaseFile, "mesh.patch_size must be positive", c.mesh.where);
   const std::size_t n = mesh.boundary_faces.size();
   require(mesh.boundary_face_patch.size() == n, "boundary faces have patch slots");
-  const std::int32_t num_surfaces =
-      boundary.triangle_surface.empty() ? 0 : 1 + *std::max_element(boundary.triangle_surface.begin(), boundary.triangle_surface.end());
+  const std::int32_t num_surfaces = boundary.triangle_surface.empty()
+      ? 0
+      : 1 + *std::max_element(boundary.triangle_surface.begin(), boundary.triangle_surface.end());
 
   // The surface of each face comes from the patch tetrahedralise() (or an earlier call of
   // this function) assigned, so calling it again re-cuts from the same surfaces.
@@ -183,7 +187,8 @@ void build_patches(TetMesh& mesh, const BoundarySurface& boundary, const Case& c
   std::vector<const Patch*> template_of_surface(static_cast<std::size_t>(num_surfaces), nullptr);
   for (std::size_t b = 0; b < n; ++b) {
     const std::int32_t p = mesh.boundary_face_patch[b];
-    if (p < 0 || std::size_t(p) >= mesh.patches.size()) throw Error(ErrorCategory::Internal, "a boundary face has no surface");
+    if (p < 0 || std::size_t(p) >= mesh.patches.size())
+      throw Error(ErrorCategory::Internal, "a boundary face has no surface");
     const Patch& patch = mesh.patches[p];
     if (patch.surface < 0 || patch.surface >= num_surfaces)
       throw Error(ErrorCategory::Internal, "a boundary face's surface is not one of the boundary's");

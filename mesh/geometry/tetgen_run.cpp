@@ -25,8 +25,8 @@ static_assert(std::is_same_v<REAL, double>, "TetgenResult carries TetGen's REAL 
 
 struct RefineContext {
   const RefineTest* test = nullptr;
-  double min_edge = 0;           // m, no medium refinement of tets with a shorter edge
-  std::exception_ptr error;      // first exception thrown by the test
+  double min_edge = 0;       // m, no medium refinement of tets with a shorter edge
+  std::exception_ptr error;  // first exception thrown by the test
 };
 
 // TetGen's refinement hook, tetgenio::tetunsuitable, is a plain function pointer without a
@@ -165,10 +165,10 @@ TetgenResult run_tetgen(const BoundarySurface& boundary, const std::vector<int>&
   char switches[256];
   if (s.min_dihedral > 0)
     std::snprintf(switches, sizeof switches, "pzQq%.17g/%.17ga%.17g", s.radius_edge_ratio, s.min_dihedral, s.max_tet_volume);
-  else
-    std::snprintf(switches, sizeof switches, "pzQq%.17ga%.17g", s.radius_edge_ratio, s.max_tet_volume);
+  else std::snprintf(switches, sizeof switches, "pzQq%.17ga%.17g", s.radius_edge_ratio, s.max_tet_volume);
   tetgenbehavior behaviour;
-  if (!behaviour.parse_commandline(switches)) throw Error(ErrorCategory::Internal, std::string("TetGen rejected switches ") + switches);
+  if (!behaviour.parse_commandline(switches))
+    throw Error(ErrorCategory::Internal, std::string("TetGen rejected switches ") + switches);
   behaviour.nomergevertex = 1;
 
   // TetGen 1.5.0 (Debian's libtet) keeps its internal assert()s, and on a near-degenerate
@@ -199,8 +199,9 @@ TetgenResult run_tetgen(const BoundarySurface& boundary, const std::vector<int>&
   // near-degenerate surfaces: a 64-gon column in a remeshed room), so it runs under a time
   // limit: the case's, or 300 s plus 1 ms per expected tet (a quality mesh's mean tet is about
   // a third of the volume bound; TetGen makes 1e5 tets in ~2 s here, so this is generous).
-  const double time_limit = s.tetgen_time_limit > 0 ? s.tetgen_time_limit
-                                                     : 300.0 + 1e-3 * 3.0 * std::max(boundary.exact_volume, 0.0) / s.max_tet_volume;
+  const double time_limit = s.tetgen_time_limit > 0
+      ? s.tetgen_time_limit
+      : 300.0 + 1e-3 * 3.0 * std::max(boundary.exact_volume, 0.0) / s.max_tet_volume;
   return deserialise(call_isolated(
       run, ErrorCategory::Geometry,
       "TetGen (tetrahedralising the boundary of " + (s.where.file.empty() ? std::string("the case") : s.where.file) + ", " +

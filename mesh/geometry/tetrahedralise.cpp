@@ -81,7 +81,8 @@ FacetMarkers facet_markers(const BoundarySurface& boundary) {
   std::vector<double> largest(std::size_t(m.num_surfaces), -1.0);
   for (std::size_t f = 0; f < num_triangles; ++f) {
     const auto& t = boundary.triangles[f];
-    const double a = glm::length(glm::cross(boundary.points[t[1]] - boundary.points[t[0]], boundary.points[t[2]] - boundary.points[t[0]]));
+    const double a = glm::length(
+        glm::cross(boundary.points[t[1]] - boundary.points[t[0]], boundary.points[t[2]] - boundary.points[t[0]]));
     const auto surface = std::size_t(boundary.triangle_surface[f]);
     if (a > largest[surface]) {
       largest[surface] = a;
@@ -176,13 +177,14 @@ std::vector<bool> fluid_tets(const TetgenResult& out, const FaceMap& triangle_of
     // triangulated caps at surface_edge 2 m: one component of all 295,995 tets, 95,515 faces
     // voting fluid and 61 solid), or for a boundary that is not consistently oriented.
     if (fluid_votes[root] > 0 && solid_votes[root] > 0)
-      throw Error(ErrorCategory::Geometry,
-                  "the tetrahedra cannot be classified as fluid or solid: one connected set of tets lies on the fluid side of " +
-                      std::to_string(fluid_votes[root]) + " boundary faces and on the solid side of " +
-                      std::to_string(solid_votes[root]) +
-                      " (TetGen lost a boundary facet of a near-degenerate surface, or the boundary is not consistently "
-                      "oriented); a coarser curved surface or another mesh.surface_edge may mesh",
-                  s.where);
+      throw Error(
+          ErrorCategory::Geometry,
+          "the tetrahedra cannot be classified as fluid or solid: one connected set of tets lies on the fluid side of " +
+              std::to_string(fluid_votes[root]) + " boundary faces and on the solid side of " +
+              std::to_string(solid_votes[root]) +
+              " (TetGen lost a boundary facet of a near-degenerate surface, or the boundary is not consistently "
+              "oriented); a coarser curved surface or another mesh.surface_edge may mesh",
+          s.where);
     if (fluid_votes[root] == 0 && solid_votes[root] == 0)
       throw Error(ErrorCategory::Internal, "a tetrahedron component touches no boundary facet");
     keep[t] = fluid_votes[root] > 0;
@@ -229,8 +231,10 @@ void assign_surfaces(TetMesh& mesh, const BoundarySurface& boundary, const FaceM
       throw Error(ErrorCategory::Internal, "a boundary face of the tetrahedra lies on no boundary triangle");
     const std::int32_t tri = it->second, surface = boundary.triangle_surface[tri];
     const auto& t = boundary.triangles[tri];
-    const glm::dvec3 tri_normal = glm::cross(boundary.points[t[1]] - boundary.points[t[0]], boundary.points[t[2]] - boundary.points[t[0]]);
-    const glm::dvec3 area_vector = 0.5 * glm::cross(mesh.points[f[1]] - mesh.points[f[0]], mesh.points[f[2]] - mesh.points[f[0]]);
+    const glm::dvec3 tri_normal =
+        glm::cross(boundary.points[t[1]] - boundary.points[t[0]], boundary.points[t[2]] - boundary.points[t[0]]);
+    const glm::dvec3 area_vector =
+        0.5 * glm::cross(mesh.points[f[1]] - mesh.points[f[0]], mesh.points[f[2]] - mesh.points[f[0]]);
     if (!(glm::dot(area_vector, tri_normal) > 0))
       throw Error(ErrorCategory::Internal, "a boundary face of the tetrahedra points into the fluid");
     Patch& p = mesh.patches[surface];
@@ -257,8 +261,9 @@ void check_volume(const TetMesh& mesh, const BoundarySurface& boundary) {
   double volume = 0;
   for (std::size_t t = 0; t < mesh.tets.size(); ++t) volume += mesh.tet_volume(t);
   if (!(std::abs(volume - boundary.exact_volume) <= kVolumeTolerance * boundary.exact_volume))
-    throw Error(ErrorCategory::Geometry, "the tetrahedra fill " + std::to_string(volume) + " m^3 instead of the fluid's " +
-                                             std::to_string(boundary.exact_volume) + " m^3");
+    throw Error(ErrorCategory::Geometry,
+                "the tetrahedra fill " + std::to_string(volume) + " m^3 instead of the fluid's " +
+                    std::to_string(boundary.exact_volume) + " m^3");
 }
 
 }  // namespace
@@ -267,15 +272,15 @@ TetMesh tetrahedralise(const BoundarySurface& boundary, const MeshSettings& s, c
   check_settings(s);
   const std::size_t num_triangles = boundary.triangles.size();
   require(num_triangles > 0 && boundary.triangle_surface.size() == num_triangles, "boundary surface is complete");
-  const FacetMarkers markers = facet_markers(boundary);                          // step 1
-  const TetgenResult out = run_tetgen(boundary, markers.marker, s, refine);      // step 2
-  const FaceMap triangle_of_face = plc_faces(out, markers, num_triangles);       // step 3
+  const FacetMarkers markers = facet_markers(boundary);                      // step 1
+  const TetgenResult out = run_tetgen(boundary, markers.marker, s, refine);  // step 2
+  const FaceMap triangle_of_face = plc_faces(out, markers, num_triangles);   // step 3
   Components components(out, triangle_of_face);
   const std::vector<bool> keep = fluid_tets(out, triangle_of_face, components, boundary, s);  // step 4
   std::vector<std::int32_t> new_index;
-  TetMesh mesh = kept_mesh(out, keep, new_index);                                // step 5
+  TetMesh mesh = kept_mesh(out, keep, new_index);                                      // step 5
   assign_surfaces(mesh, boundary, triangle_of_face, new_index, markers.num_surfaces);  // step 6
-  check_volume(mesh, boundary);                                                  // step 7
+  check_volume(mesh, boundary);                                                        // step 7
   return mesh;
 }
 

@@ -12,8 +12,7 @@ namespace vst::mesh {
 
 // Decides whether a tet (four corners) must be refined for the medium: optical thickness
 // (nominal extinction × size) too large, or the extinction changing too fast across it.
-using RefineTest = std::function<bool(const glm::dvec3&, const glm::dvec3&, const glm::dvec3&,
-                                      const glm::dvec3&)>;
+using RefineTest = std::function<bool(const glm::dvec3&, const glm::dvec3&, const glm::dvec3&, const glm::dvec3&)>;
 
 // Tetrahedralises the closed boundary with TetGen (quality bound, maximum volume, optional
 // medium refinement), removes the tets of cavities (the inside of a floating obstruction),
@@ -26,8 +25,7 @@ using RefineTest = std::function<bool(const glm::dvec3&, const glm::dvec3&, cons
 // (call_isolated()), so that its aborting assertions cannot kill vst. Throws
 // vst::Error(CaseFile) for bad settings, vst::Error(Geometry) naming s.where's file when
 // TetGen fails or crashes, or when the tets do not fill the exact volume to 1e-9 relative.
-TetMesh tetrahedralise(const BoundarySurface& boundary, const MeshSettings& s,
-                       const RefineTest& refine = {});
+TetMesh tetrahedralise(const BoundarySurface& boundary, const MeshSettings& s, const RefineTest& refine = {});
 
 // Groups the boundary faces of each planar surface into patches of about patch_size
 // (c.mesh.patch_size), replacing mesh.patches and mesh.boundary_face_patch; each patch lies in

@@ -115,13 +115,13 @@ double binary_value(const unsigned char* b, const std::string& type, bool big_en
 // could hold, vertex indices inside the vertex list. OpenMesh takes an ASCII list count of
 // "-3" as 4294967293 unsigned, and a binary count of 2e9 at its word, and loops reading a
 // failed stream for ever (fuzzing).
-void check_ply_body(std::istream& in, bool ascii, bool big_endian, double file_size,
-                    const std::vector<PlyElement>& elements, const Fail& fail) {
+void check_ply_body(std::istream& in, bool ascii, bool big_endian, double file_size, const std::vector<PlyElement>& elements,
+                    const Fail& fail) {
   long vertices = -1;
   for (const PlyElement& e : elements)
     if (e.name == "vertex") vertices = e.count;
-  std::string t;     // the ASCII token last read
-  double last = 0;   // the value last read
+  std::string t;      // the ASCII token last read
+  double last = 0;    // the value last read
   auto shown = [&] {  // the value last read, as the message shows it
     if (ascii) return t.substr(0, 40);
     std::ostringstream os;
@@ -227,8 +227,7 @@ void check_header(const std::filesystem::path& file, const std::string& ext, con
     if (std::find(std::begin(kMagic), std::end(kMagic), line) == std::end(kMagic))
       fail("OFF header must be one of OFF, COFF, NOFF, CNOFF, STOFF alone on the first line (binary OFF is not read)");
     std::string counts;
-    while (std::getline(in, counts) && (counts.empty() || counts[0] == '#')) {
-    }
+    while (std::getline(in, counts) && (counts.empty() || counts[0] == '#')) {}
     std::istringstream words(counts);
     std::string nv, nf, ne, extra;
     words >> nv >> nf >> ne >> extra;
@@ -290,13 +289,15 @@ void check_header(const std::filesystem::path& file, const std::string& ext, con
     } else if (key == "property") {
       // The PLY scalar types only: OpenMesh spins and allocates gigabytes on a list whose type
       // is garbage (fuzzing: 'property list uchar i\xff..\x89nt vertex_indices').
-      static const char* const kTypes[] = {"char",  "uchar",  "short",  "ushort", "int",     "uint",
-                                           "float", "double", "int8",   "uint8",  "int16",   "uint16",
-                                           "int32", "uint32", "float32", "float64"};
-      auto is_type = [](const std::string& t) { return std::find(std::begin(kTypes), std::end(kTypes), t) != std::end(kTypes); };
+      static const char* const kTypes[] = {"char", "uchar", "short", "ushort", "int",   "uint",   "float",   "double",
+                                           "int8", "uint8", "int16", "uint16", "int32", "uint32", "float32", "float64"};
+      auto is_type = [](const std::string& t) {
+        return std::find(std::begin(kTypes), std::end(kTypes), t) != std::end(kTypes);
+      };
       const bool scalar = w.size() == 3 && is_type(w[1]);
       const bool list = w.size() == 5 && w[1] == "list" && is_type(w[2]) && is_type(w[3]);
-      if (!scalar && !list) fail(where + ": malformed property (expected 'property TYPE NAME' or 'property list TYPE TYPE NAME')");
+      if (!scalar && !list)
+        fail(where + ": malformed property (expected 'property TYPE NAME' or 'property list TYPE TYPE NAME')");
       if (elements.empty()) fail(where + ": a property before any element");
       elements.back().properties.push_back({list, list ? w[2] : std::string(), w[w.size() - 2], w.back()});
     } else {
@@ -316,7 +317,8 @@ struct PreciseCoordinates {
 
   void add(const std::string& x, const std::string& y, const std::string& z) {
     const FloatKey key{std::strtof(x.c_str(), nullptr), std::strtof(y.c_str(), nullptr), std::strtof(z.c_str(), nullptr)};
-    const glm::dvec3 value(std::strtod(x.c_str(), nullptr), std::strtod(y.c_str(), nullptr), std::strtod(z.c_str(), nullptr));
+    const glm::dvec3 value(std::strtod(x.c_str(), nullptr), std::strtod(y.c_str(), nullptr),
+                           std::strtod(z.c_str(), nullptr));
     const auto [it, created] = by_float.try_emplace(key, value);
     if (!created && it->second != value) ambiguous.insert(key);
   }
@@ -373,14 +375,18 @@ PreciseCoordinates read_ascii_coordinates(const std::filesystem::path& file, con
       if (t.empty()) continue;
       if (t[0] == "format") ascii = t.size() > 1 && t[1] == "ascii";
       if (t[0] == "element") {
-        if (vertices < 0 && t.size() > 2 && t[1] == "vertex") vertex_first = true, vertices = std::strtol(t[2].c_str(), nullptr, 10);
+        if (vertices < 0 && t.size() > 2 && t[1] == "vertex")
+          vertex_first = true, vertices = std::strtol(t[2].c_str(), nullptr, 10);
         else if (vertices < 0) return c;
         else vertex_first = false;
       }
-      if (t[0] == "property" && vertex_first) properties.push_back(t.size() > 2 && t[1] != "list" ? t.back() : std::string());
+      if (t[0] == "property" && vertex_first)
+        properties.push_back(t.size() > 2 && t[1] != "list" ? t.back() : std::string());
       if (t[0] == "end_header") break;
     }
-    const auto at = [&](const char* name) { return std::find(properties.begin(), properties.end(), name) - properties.begin(); };
+    const auto at = [&](const char* name) {
+      return std::find(properties.begin(), properties.end(), name) - properties.begin();
+    };
     const auto ix = std::size_t(at("x")), iy = std::size_t(at("y")), iz = std::size_t(at("z"));
     if (!ascii || ix >= properties.size() || iy >= properties.size() || iz >= properties.size()) return c;
     for (long v = 0; v < vertices && std::getline(in, line); ++v) {
@@ -479,8 +485,8 @@ void read_triangle_mesh(const GeometryFile& g, std::vector<glm::dvec3>& points,
     for (int i = 0; i < 3; ++i) {
       const auto a = triangles[f][i], b = triangles[f][(i + 1) % 3];
       if (!face_of_directed_edge.try_emplace(edge_key(a, b), std::int32_t(f)).second)
-        fail("is not a manifold, consistently oriented surface (edge " + std::to_string(a) + "-" +
-             std::to_string(b) + " is used twice in the same direction)");
+        fail("is not a manifold, consistently oriented surface (edge " + std::to_string(a) + "-" + std::to_string(b) +
+             " is used twice in the same direction)");
     }
   std::size_t open_edges = 0;
   for (const auto& [key, f] : face_of_directed_edge)
@@ -512,7 +518,8 @@ void read_triangle_mesh(const GeometryFile& g, std::vector<glm::dvec3>& points,
   std::vector<double> six_volume(components, 0.0);
   for (std::size_t f = 0; f < triangles.size(); ++f) {
     const glm::dvec3 &a = points[triangles[f][0]], &b = points[triangles[f][1]], &c = points[triangles[f][2]];
-    six_volume[component[f]] += a.x * (b.y * c.z - b.z * c.y) - a.y * (b.x * c.z - b.z * c.x) + a.z * (b.x * c.y - b.y * c.x);
+    six_volume[component[f]] +=
+        a.x * (b.y * c.z - b.z * c.y) - a.y * (b.x * c.z - b.z * c.x) + a.z * (b.x * c.y - b.y * c.x);
   }
   for (std::int32_t k = 0; k < components; ++k)
     if (six_volume[k] == 0) fail("encloses no volume");

@@ -31,12 +31,9 @@ GridField read_grid(const std::filesystem::path& path) {
   f.z = r.read_reals("/z", {-1});
   f.times = r.read_reals("/times", {-1});
   const std::string quantity = r.read_string_attribute("/", "quantity");
-  if (quantity == kSootDensity)
-    f.quantity = MediumSettings::Quantity::SootDensity;
-  else if (quantity == kExtinction)
-    f.quantity = MediumSettings::Quantity::Extinction;
-  else
-    r.fail("attribute 'quantity' is '" + quantity + "'; expected '" + kSootDensity + "' or '" + kExtinction + "'");
+  if (quantity == kSootDensity) f.quantity = MediumSettings::Quantity::SootDensity;
+  else if (quantity == kExtinction) f.quantity = MediumSettings::Quantity::Extinction;
+  else r.fail("attribute 'quantity' is '" + quantity + "'; expected '" + kSootDensity + "' or '" + kExtinction + "'");
   for (const auto* axis : {&f.x, &f.y, &f.z})
     if (axis->size() < 2) r.fail("grid axes /x, /y, /z need at least 2 nodes each");
 
@@ -46,8 +43,8 @@ GridField read_grid(const std::filesystem::path& path) {
   if (dims != expected)
     r.fail("dataset '/frames' has shape (" + std::to_string(dims[0]) + ", " + std::to_string(dims[1]) + ", " +
            std::to_string(dims[2]) + ", " + std::to_string(dims[3]) + "), expected (times, nz, ny, nx) = (" +
-           std::to_string(expected[0]) + ", " + std::to_string(expected[1]) + ", " + std::to_string(expected[2]) +
-           ", " + std::to_string(expected[3]) + ")");
+           std::to_string(expected[0]) + ", " + std::to_string(expected[1]) + ", " + std::to_string(expected[2]) + ", " +
+           std::to_string(expected[3]) + ")");
   f.frames.resize(f.times.size());
   for (std::size_t t = 0; t < f.times.size(); ++t) r.read_real_slab(frames, "/frames", dims, t, f.frames[t]);
 
@@ -56,7 +53,8 @@ GridField read_grid(const std::filesystem::path& path) {
     f.solid.resize(mask.size());
     for (std::size_t c = 0; c < mask.size(); ++c) {
       if (mask[c] != 0 && mask[c] != 1)
-        r.fail("dataset '/solid' must hold 0 or 1, found " + std::to_string(mask[c]) + " at flat index " + std::to_string(c));
+        r.fail("dataset '/solid' must hold 0 or 1, found " + std::to_string(mask[c]) + " at flat index " +
+               std::to_string(c));
       f.solid[c] = std::uint8_t(mask[c]);
     }
   }

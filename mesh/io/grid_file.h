@@ -9,7 +9,7 @@
 
 namespace vst::mesh {
 
-GridField read_grid_file(const std::filesystem::path& path);   // validates; vst::Error on failure
+GridField read_grid_file(const std::filesystem::path& path);                  // validates; vst::Error on failure
 void write_grid_file(const std::filesystem::path& path, const GridField& f);  // atomic
 
 }  // namespace vst::mesh

@@ -29,8 +29,7 @@ std::string expected_text(const std::vector<long long>& expected) {
 
 // Element count of `dims`, refusing absurd sizes: a damaged header may claim 2^60 elements,
 // and we would rather say so than die in the allocator.
-std::size_t element_count(const std::vector<hsize_t>& dims, std::size_t first, const Reader& r,
-                          const std::string& name) {
+std::size_t element_count(const std::vector<hsize_t>& dims, std::size_t first, const Reader& r, const std::string& name) {
   constexpr hsize_t limit = hsize_t(1) << 36;  // 64 Gi elements: far beyond any mesh we write
   hsize_t n = 1;
   for (std::size_t i = first; i < dims.size(); ++i) {
@@ -71,9 +70,7 @@ Reader::Reader(const std::string& file_path) : path(file_path) {
   if (!file) fail("cannot open the HDF5 file: it is truncated or damaged");
 }
 
-void Reader::fail(const std::string& message) const {
-  throw Error(ErrorCategory::InputFile, message, {path});
-}
+void Reader::fail(const std::string& message) const { throw Error(ErrorCategory::InputFile, message, {path}); }
 
 bool Reader::has_link(const std::string& name) const {
   // H5Lexists fails (rather than answering false) when an intermediate group is missing, so
@@ -102,8 +99,7 @@ Dataset Reader::open_dataset(const std::string& name, Kind kind, int rank, std::
   if (!ds) fail("cannot open dataset '" + name + "' (damaged file)");
   Datatype type(H5Dget_type(ds.get()));
   const H5T_class_t cls = type ? H5Tget_class(type.get()) : H5T_NO_CLASS;
-  if (kind == Kind::Real && cls != H5T_FLOAT)
-    fail("dataset '" + name + "' must hold floating-point numbers");
+  if (kind == Kind::Real && cls != H5T_FLOAT) fail("dataset '" + name + "' must hold floating-point numbers");
   if (kind == Kind::Integer && cls != H5T_INTEGER) fail("dataset '" + name + "' must hold integers");
   Dataspace space(H5Dget_space(ds.get()));
   if (!space || H5Sget_simple_extent_type(space.get()) != H5S_SIMPLE)
@@ -145,8 +141,8 @@ std::vector<std::int64_t> Reader::read_integers(const std::string& name, const s
   return read_whole<std::int64_t>(*this, name, Kind::Integer, H5T_NATIVE_INT64, expected, dims);
 }
 
-void Reader::read_real_slab(const Dataset& ds, const std::string& name, const std::vector<hsize_t>& dims,
-                            hsize_t index, std::vector<double>& out) const {
+void Reader::read_real_slab(const Dataset& ds, const std::string& name, const std::vector<hsize_t>& dims, hsize_t index,
+                            std::vector<double>& out) const {
   out.assign(element_count(dims, 1, *this, name), 0.0);
   if (out.empty()) return;
   Dataspace file_space(H5Dget_space(ds.get()));
@@ -215,14 +211,13 @@ std::vector<std::string> Reader::attribute_names(const std::string& object) cons
 }
 
 namespace {
-Attribute open_scalar_attribute(const Reader& r, const std::string& object, const std::string& attr,
-                                H5T_class_t want, const char* what, Datatype& type) {
+Attribute open_scalar_attribute(const Reader& r, const std::string& object, const std::string& attr, H5T_class_t want,
+                                const char* what, Datatype& type) {
   if (!r.has_attribute(object, attr)) r.fail("missing attribute '" + attr + "' of '" + object + "'");
   Attribute a(H5Aopen_by_name(r.file.get(), object.c_str(), attr.c_str(), H5P_DEFAULT, H5P_DEFAULT));
   if (!a) r.fail("cannot open attribute '" + attr + "' of '" + object + "' (damaged file)");
   type = Datatype(H5Aget_type(a.get()));
-  if (!type || H5Tget_class(type.get()) != want)
-    r.fail("attribute '" + attr + "' of '" + object + "' must be " + what);
+  if (!type || H5Tget_class(type.get()) != want) r.fail("attribute '" + attr + "' of '" + object + "' must be " + what);
   Dataspace space(H5Aget_space(a.get()));
   if (!space || H5Sget_simple_extent_npoints(space.get()) != 1)
     r.fail("attribute '" + attr + "' of '" + object + "' must be a single value");
@@ -284,9 +279,7 @@ Writer::Writer(const std::string& file_path, const std::string& display_path)
   if (!file) fail("cannot create the HDF5 file");
 }
 
-void Writer::fail(const std::string& message) const {
-  throw Error(ErrorCategory::Io, message, {path});
-}
+void Writer::fail(const std::string& message) const { throw Error(ErrorCategory::Io, message, {path}); }
 
 void Writer::create_group(const std::string& name, bool dense_attributes) {
   PropertyList gcpl(H5Pcreate(H5P_GROUP_CREATE));
@@ -319,11 +312,12 @@ PropertyList checksummed_layout(const Writer& w, const std::string& name, const 
   return dcpl;
 }
 
-void write_dataset(Writer& w, const std::string& name, const std::vector<hsize_t>& dims, hid_t file_type,
-                   hid_t mem_type, const void* data) {
+void write_dataset(Writer& w, const std::string& name, const std::vector<hsize_t>& dims, hid_t file_type, hid_t mem_type,
+                   const void* data) {
   Dataspace space(H5Screate_simple(int(dims.size()), dims.data(), nullptr));
   PropertyList lcpl(H5Pcreate(H5P_LINK_CREATE));
-  if (!space || !lcpl || H5Pset_create_intermediate_group(lcpl.get(), 1) < 0) w.fail("cannot describe dataset '" + name + "'");
+  if (!space || !lcpl || H5Pset_create_intermediate_group(lcpl.get(), 1) < 0)
+    w.fail("cannot describe dataset '" + name + "'");
   PropertyList dcpl = checksummed_layout(w, name, dims, H5Tget_size(file_type));
   Dataset ds(H5Dcreate2(w.file.get(), name.c_str(), file_type, space.get(), lcpl.get(), dcpl.get(), H5P_DEFAULT));
   if (!ds) w.fail("cannot create dataset '" + name + "'");
@@ -397,14 +391,13 @@ void Writer::write_strings(const std::string& name, const std::vector<std::strin
 }
 
 namespace {
-void write_attribute(Writer& w, const std::string& object, const std::string& attr, hid_t file_type,
-                     hid_t mem_type, const void* data) {
+void write_attribute(Writer& w, const std::string& object, const std::string& attr, hid_t file_type, hid_t mem_type,
+                     const void* data) {
   Handle<H5Oclose> obj(H5Oopen(w.file.get(), object.c_str(), H5P_DEFAULT));
   Dataspace space(H5Screate(H5S_SCALAR));
   if (!obj || !space) w.fail("cannot open '" + object + "' to write attribute '" + attr + "'");
   Attribute a(H5Acreate2(obj.get(), attr.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT));
-  if (!a || H5Awrite(a.get(), mem_type, data) < 0)
-    w.fail("cannot write attribute '" + attr + "' of '" + object + "'");
+  if (!a || H5Awrite(a.get(), mem_type, data) < 0) w.fail("cannot write attribute '" + attr + "' of '" + object + "'");
 }
 }  // namespace
 

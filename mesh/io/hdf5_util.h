@@ -87,8 +87,8 @@ struct Reader {
   std::vector<std::int64_t> read_integers(const std::string& name, const std::vector<long long>& expected,
                                           std::vector<hsize_t>* dims = nullptr) const;
   // One slab [index, ...] of the leading dimension of a rank-r real dataset (r >= 2).
-  void read_real_slab(const Dataset& ds, const std::string& name, const std::vector<hsize_t>& dims,
-                      hsize_t index, std::vector<double>& out) const;
+  void read_real_slab(const Dataset& ds, const std::string& name, const std::vector<hsize_t>& dims, hsize_t index,
+                      std::vector<double>& out) const;
   std::vector<std::string> read_strings(const std::string& name) const;  // 1-D, fixed or variable length
 
   bool has_attribute(const std::string& object, const std::string& attr) const;

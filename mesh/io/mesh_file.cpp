@@ -69,8 +69,7 @@ void write_h5(const std::string& tmp, const std::string& final_path, const MeshF
   w.write_string_attribute("/medium", "quantity", quantity_name(m.medium_quantity));
   w.write_string_attribute("/medium", "unit", quantity_unit(m.medium_quantity));
   w.write_reals("/medium/times", {hsize_t(m.medium_times.size())}, m.medium_times.data());
-  for (std::size_t f = 0; f < m.medium_frames.size(); ++f)
-    w.write_reals(frame_dataset(f), {M}, m.medium_frames[f].data());
+  for (std::size_t f = 0; f < m.medium_frames.size(); ++f) w.write_reals(frame_dataset(f), {M}, m.medium_frames[f].data());
 
   w.create_group("/statistics");
   for (const auto& [name, member] : kCountStatistics)

@@ -22,8 +22,8 @@ struct MeshFile {
   TetMesh mesh;
   std::vector<std::string> material_names;
   MediumSettings::Quantity medium_quantity = MediumSettings::Quantity::SootDensity;
-  std::vector<double> medium_times;               // s
-  std::vector<std::vector<double>> medium_frames; // [frame][tet], kg/m^3 or 1/m
+  std::vector<double> medium_times;                // s
+  std::vector<std::vector<double>> medium_frames;  // [frame][tet], kg/m^3 or 1/m
   MeshStatistics stats;
   std::map<std::string, std::string> provenance;  // case hash, settings, left-out notes
 };

@@ -43,14 +43,16 @@ std::optional<std::string> find_layout_problem(const MeshFile& m) {
       return at("/points", i) + "coordinate is not finite";
   for (std::size_t i = 0; i < t.tets.size(); ++i)
     for (std::int32_t v : t.tets[i])
-      if (v < 0 || v >= N) return at("/tets", i) + "point index " + std::to_string(v) + " is outside [0, " + std::to_string(N) + ")";
+      if (v < 0 || v >= N)
+        return at("/tets", i) + "point index " + std::to_string(v) + " is outside [0, " + std::to_string(N) + ")";
   if ((long long)t.neighbors.size() != M)
     return "dataset '/neighbors' has " + std::to_string(t.neighbors.size()) + " rows, '/tets' has " + std::to_string(M);
   for (std::size_t i = 0; i < t.neighbors.size(); ++i)
     for (std::int32_t v : t.neighbors[i]) {
       // >= 0: a tet; < 0: boundary face -1 - v (TetMesh convention).
       if (v >= 0 && v >= M) return at("/neighbors", i) + "tet " + std::to_string(v) + " does not exist";
-      if (v < 0 && -1LL - v >= F) return at("/neighbors", i) + "boundary face " + std::to_string(-1LL - v) + " does not exist";
+      if (v < 0 && -1LL - v >= F)
+        return at("/neighbors", i) + "boundary face " + std::to_string(-1LL - v) + " does not exist";
     }
   if ((long long)t.boundary_face_tet.size() != F || (long long)t.boundary_face_patch.size() != F)
     return "datasets '/boundary/tet' and '/boundary/patch' must have one entry per row of '/boundary/faces'";
@@ -66,23 +68,26 @@ std::optional<std::string> find_layout_problem(const MeshFile& m) {
     const Patch& q = t.patches[p];
     // -1 = no material / region / surface (Patch defaults).
     if (q.material < -1 || q.material >= K)
-      return at("/patches/material", p) + "material " + std::to_string(q.material) + " is not in '/materials/names' (" + std::to_string(K) + " names)";
+      return at("/patches/material", p) + "material " + std::to_string(q.material) + " is not in '/materials/names' (" +
+          std::to_string(K) + " names)";
     if (q.region < -1) return at("/patches/region", p) + "must be >= -1";
     if (q.surface < -1) return at("/patches/surface", p) + "must be >= -1";
     if (!std::isfinite(q.area) || q.area < 0) return at("/patches/area", p) + "must be finite and >= 0";
   }
   if (m.medium_frames.size() != m.medium_times.size())
     return "there are " + std::to_string(m.medium_times.size()) + " medium times but " +
-           std::to_string(m.medium_frames.size()) + " medium frames";
+        std::to_string(m.medium_frames.size()) + " medium frames";
   for (std::size_t f = 0; f < m.medium_times.size(); ++f) {
     if (!std::isfinite(m.medium_times[f]) || (f > 0 && !(m.medium_times[f] > m.medium_times[f - 1])))
       return "dataset '/medium/times' must be finite and strictly increasing (entry " + std::to_string(f) + ")";
     const auto& frame = m.medium_frames[f];
     if ((long long)frame.size() != M)
-      return "dataset '" + frame_dataset(f) + "' has " + std::to_string(frame.size()) + " values, expected one per tet (" + std::to_string(M) + ")";
+      return "dataset '" + frame_dataset(f) + "' has " + std::to_string(frame.size()) + " values, expected one per tet (" +
+          std::to_string(M) + ")";
     for (std::size_t i = 0; i < frame.size(); ++i)
       if (!std::isfinite(frame[i]) || frame[i] < 0)
-        return "dataset '" + frame_dataset(f) + "' tet " + std::to_string(i) + ": value " + std::to_string(frame[i]) + " is not finite and >= 0";
+        return "dataset '" + frame_dataset(f) + "' tet " + std::to_string(i) + ": value " + std::to_string(frame[i]) +
+            " is not finite and >= 0";
   }
   return std::nullopt;
 }
@@ -100,11 +105,11 @@ std::optional<std::string> find_layout_problem(const MeshFile& m) {
 
 namespace {
 
-std::string data_item(const std::string& h5, const std::string& dataset, const std::string& dims,
-                      const char* number_type, int precision) {
+std::string data_item(const std::string& h5, const std::string& dataset, const std::string& dims, const char* number_type,
+                      int precision) {
   std::ostringstream s;
-  s << "<DataItem Dimensions=\"" << dims << "\" NumberType=\"" << number_type << "\" Precision=\""
-    << precision << "\" Format=\"HDF\">" << h5 << ":" << dataset << "</DataItem>";
+  s << "<DataItem Dimensions=\"" << dims << "\" NumberType=\"" << number_type << "\" Precision=\"" << precision
+    << "\" Format=\"HDF\">" << h5 << ":" << dataset << "</DataItem>";
   return s.str();
 }
 
@@ -127,7 +132,8 @@ void tet_grid(std::ostringstream& x, const MeshFile& m, const std::string& h5, s
     << in << "  </Geometry>\n";
   // Plain quantity name (no unit in brackets) so that it stays usable in ParaView's Calculator.
   if (frame)
-    cell_attribute(x, in + "  ", quantity_name(m.medium_quantity), data_item(h5, frame_dataset(*frame), std::to_string(M), "Float", 8));
+    cell_attribute(x, in + "  ", quantity_name(m.medium_quantity),
+                   data_item(h5, frame_dataset(*frame), std::to_string(M), "Float", 8));
   x << in << "</Grid>\n";
 }
 

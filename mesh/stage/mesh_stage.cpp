@@ -25,9 +25,7 @@ namespace vst::mesh {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-static double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
+static double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 std::string file_hash(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -100,11 +98,13 @@ public:
 #if defined(__SSE__)
     saved_csr_ = _mm_getcsr();
     if ((saved_csr_ & ~kCsrFlags) != (kDefaultCsr & ~kCsrFlags))
-      spdlog::warn("mesh: the floating-point control word was {:#x} (flush-to-zero, denormals or rounding changed by an "
-                   "earlier library call); the mesh stage runs with the default {:#x}",
-                   saved_csr_, kDefaultCsr);
+      spdlog::warn(
+          "mesh: the floating-point control word was {:#x} (flush-to-zero, denormals or rounding changed by an "
+          "earlier library call); the mesh stage runs with the default {:#x}",
+          saved_csr_, kDefaultCsr);
 #endif
-    if (std::fegetround() != FE_TONEAREST) spdlog::warn("mesh: the rounding direction was not to-nearest; reset for the mesh stage");
+    if (std::fegetround() != FE_TONEAREST)
+      spdlog::warn("mesh: the rounding direction was not to-nearest; reset for the mesh stage");
     std::fesetenv(FE_DFL_ENV);
 #if defined(__SSE__)
     _mm_setcsr(kDefaultCsr);
@@ -244,8 +244,10 @@ MeshFile build_mesh(const Case& c, ProgressSink* progress) {
       // With one grid, tets outside it are clear air; with several, each tet lies partly
       // outside most of them by construction, so only the single-grid case warns.
       if (grids.size() == 1 && report.tets_partly_outside > 0)
-        spdlog::warn("{} tets lie partly outside the medium grid (up to {:.1f} % of a tet's volume); that part counts "
-                     "as clear air", report.tets_partly_outside, 100 * report.max_uncovered_fraction);
+        spdlog::warn(
+            "{} tets lie partly outside the medium grid (up to {:.1f} % of a tet's volume); that part counts "
+            "as clear air",
+            report.tets_partly_outside, 100 * report.max_uncovered_fraction);
     }
     out.medium_times = grids[0].times;
     std::ostringstream s;
@@ -273,12 +275,13 @@ MeshFile build_mesh(const Case& c, ProgressSink* progress) {
   out.provenance["left_out"] = lo;
   for (const auto& s : left_out) spdlog::info("left out: {}", s);
   const auto& st = out.stats;
-  spdlog::info("mesh: {} tets, {} points, {} boundary faces, {} patches", st.num_tets, st.num_points,
-               st.num_boundary_faces, st.num_patches);
+  spdlog::info("mesh: {} tets, {} points, {} boundary faces, {} patches", st.num_tets, st.num_points, st.num_boundary_faces,
+               st.num_patches);
   spdlog::info("mesh: dihedral angles {:.2f}..{:.2f} deg, radius-edge ratio <= {:.3f}, tet volume {:.3g}..{:.3g} m^3",
                st.min_dihedral_deg, st.max_dihedral_deg, st.max_radius_edge_ratio, st.min_tet_volume, st.max_tet_volume);
-  spdlog::info("mesh: fluid volume {:.9g} m^3 (exact {:.9g}, rel. error {:.2e}); boundary area {:.9g} m^2 (rel. error {:.2e})",
-               st.tet_volume_sum, st.fluid_volume_exact, st.volume_rel_error, st.boundary_area_sum, st.area_rel_error);
+  spdlog::info(
+      "mesh: fluid volume {:.9g} m^3 (exact {:.9g}, rel. error {:.2e}); boundary area {:.9g} m^2 (rel. error {:.2e})",
+      st.tet_volume_sum, st.fluid_volume_exact, st.volume_rel_error, st.boundary_area_sum, st.area_rel_error);
   spdlog::info("mesh: {:.2f} s (boundary {:.2f} s, TetGen + patches {:.2f} s, medium {:.2f} s)", st.seconds_total,
                st.seconds_geometry, st.seconds_tetgen, st.seconds_medium);
   return out;

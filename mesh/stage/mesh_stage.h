@@ -20,8 +20,7 @@ Case load_stage_case(const std::filesystem::path& file, const std::vector<std::s
 MeshFile build_mesh(const Case& c, ProgressSink* progress = nullptr);
 
 // Runs build_mesh and writes mesh.h5 + mesh.xdmf into `out_dir`. Returns the written path.
-std::filesystem::path run_mesh_stage(const Case& c, const std::filesystem::path& out_dir,
-                                     ProgressSink* progress = nullptr);
+std::filesystem::path run_mesh_stage(const Case& c, const std::filesystem::path& out_dir, ProgressSink* progress = nullptr);
 
 // FNV-1a 64-bit hash of a file's bytes, as 16 hex digits (provenance of inputs).
 std::string file_hash(const std::filesystem::path& p);

@@ -12,8 +12,8 @@ namespace vst::direct {
 // The lit part [a, b] of a ray segment for a spot cone (apex c, unit axis, cos of the half-angle
 // > 0): the cone is convex, so the lit part is one interval; it is found from the roots of
 // (v.axis)^2 - cos^2 |v|^2 = 0, v = x(s) - c, testing the pieces between them.
-bool clip_to_cone(const glm::dvec3& o, const glm::dvec3& d, const glm::dvec3& c, const glm::dvec3& axis,
-                  double cos_cone, double& a, double& b) {
+bool clip_to_cone(const glm::dvec3& o, const glm::dvec3& d, const glm::dvec3& c, const glm::dvec3& axis, double cos_cone,
+                  double& a, double& b) {
   const glm::dvec3 w = o - c;
   const double da = glm::dot(d, axis), wa = glm::dot(w, axis), c2 = cos_cone * cos_cone;
   const double qa = da * da - c2, qb = 2.0 * (wa * da - c2 * glm::dot(w, d)), qc = wa * wa - c2 * glm::dot(w, w);

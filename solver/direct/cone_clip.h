@@ -7,7 +7,7 @@
 
 namespace vst::direct {
 
-bool clip_to_cone(const glm::dvec3& o, const glm::dvec3& d, const glm::dvec3& c, const glm::dvec3& axis,
-                  double cos_cone, double& a, double& b);
+bool clip_to_cone(const glm::dvec3& o, const glm::dvec3& d, const glm::dvec3& c, const glm::dvec3& axis, double cos_cone,
+                  double& a, double& b);
 
 }  // namespace vst::direct

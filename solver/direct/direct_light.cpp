@@ -23,15 +23,19 @@ bool DirectLight::all_zero(const BandSpectrum& s) {
 
 DirectLight::DirectLight(const mesh::TetWalker& walker, const MediumOptics& medium, const SceneLights& lights,
                          DirectSettings settings)
-    : walker_(walker), mesh_(walker.mesh()), medium_(medium), lights_(lights), settings_(settings),
+    : walker_(walker),
+      mesh_(walker.mesh()),
+      medium_(medium),
+      lights_(lights),
+      settings_(settings),
       transmittance_(walker, medium, settings.tolerance) {
   require(settings.area_samples >= 1 && settings.scatter_samples >= 1 && settings.patch_points >= 1 &&
               settings.near_order >= 1 && settings.near_field >= 0,
           "DirectSettings: sample counts must be >= 1 and near_field >= 0");
   tet_rule(settings.tet_points);  // validates the rule size
   for (const SceneLight& l : lights)
-    require(l.source->luminous_flux() >= 0 && (l.kind != SceneLight::Kind::Point ||
-                                               l.point->chromaticity().size() == medium.num_bands()),
+    require(l.source->luminous_flux() >= 0 &&
+                (l.kind != SceneLight::Kind::Point || l.point->chromaticity().size() == medium.num_bands()),
             "DirectLight: light and medium band counts differ");
   gauss_ = optics::gauss_legendre(settings.near_order);
   bool anisotropic = false;
@@ -52,8 +56,8 @@ DirectLight::DirectLight(const mesh::TetWalker& walker, const MediumOptics& medi
     if (lights[i].kind == SceneLight::Kind::Point) light_tet_[i] = walker.locate(lights[i].point->position());
 }
 
-void DirectLight::gather(const ScenePoint& x, const glm::dvec3& normal, std::uint64_t seed, bool volume,
-                         const char* skip, IncidentDirect& out) const {
+void DirectLight::gather(const ScenePoint& x, const glm::dvec3& normal, std::uint64_t seed, bool volume, const char* skip,
+                         IncidentDirect& out) const {
   const int nb = num_bands();
   const bool has_normal = glm::dot(normal, normal) > 0;
   auto add = [&](const BandSpectrum& value, const glm::dvec3& wi) {
@@ -110,8 +114,8 @@ BandSpectrum DirectLight::irradiance(const ScenePoint& x, const glm::dvec3& norm
   return out.irradiance;
 }
 
-std::vector<BandSpectrum> DirectLight::irradiance(std::span<const ScenePoint> points,
-                                                  std::span<const glm::dvec3> normals, std::uint64_t seed) const {
+std::vector<BandSpectrum> DirectLight::irradiance(std::span<const ScenePoint> points, std::span<const glm::dvec3> normals,
+                                                  std::uint64_t seed) const {
   require(points.size() == normals.size(), "DirectLight::irradiance: one normal per point");
   std::vector<BandSpectrum> out(points.size());
   parallel_for(0, std::int64_t(points.size()), Schedule::dynamic(16), [&](std::int64_t i) {

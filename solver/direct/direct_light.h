@@ -96,9 +96,9 @@ struct DirectSettings {
 };
 
 struct IncidentDirect {
-  BandSpectrum irradiance;              // lx on the plane of the normal (0 if normal is zero)
-  BandSpectrum fluence;                 // lx
-  std::array<BandSpectrum, 3> flux;     // lx, x y z components
+  BandSpectrum irradiance;           // lx on the plane of the normal (0 if normal is zero)
+  BandSpectrum fluence;              // lx
+  std::array<BandSpectrum, 3> flux;  // lx, x y z components
 };
 
 // A view-ray segment inside one tet: x(s) = origin + s direction, t0 <= s <= t1.
@@ -129,9 +129,9 @@ struct PatchDirect {
   BandField irradiance;  // lx, mean over the patch
 };
 struct TetDirect {
-  BandField fluence;     // lx, tet mean of G_direct
-  BandField source;      // lx/m, tet mean of sigma_s G_direct
-  BandField absorbed;    // lm, beta G V: uncollided power absorbed + scattered in the tet
+  BandField fluence;         // lx, tet mean of G_direct
+  BandField source;          // lx/m, tet mean of sigma_s G_direct
+  BandField absorbed;        // lm, beta G V: uncollided power absorbed + scattered in the tet
   std::vector<double> flux;  // lx, tet mean of q_direct: [(tet * bands + band) * 3 + axis]
 };
 
@@ -192,8 +192,8 @@ private:
   // The single scattering of one non-point light along a range of a view ray, shared by
   // in_scatter and in_scatter_path (defined and used in direct_scatter.cpp only).
   template <class Guide, class Locate, class Scatter>
-  void area_in_scatter(const SceneLight& l, const ViewSegment& range, Rng& rng, const Guide& guide,
-                       const Locate& locate, const Scatter& scatter) const;
+  void area_in_scatter(const SceneLight& l, const ViewSegment& range, Rng& rng, const Guide& guide, const Locate& locate,
+                       const Scatter& scatter) const;
 
   const mesh::TetWalker& walker_;
   const mesh::TetMesh& mesh_;
@@ -201,8 +201,8 @@ private:
   const SceneLights& lights_;
   DirectSettings settings_;
   Transmittance transmittance_;
-  std::vector<std::int32_t> light_tet_;  // tet containing each point light, -1 if none
-  optics::GaussLegendreRule gauss_;      // near_order nodes on [-1, 1]
+  std::vector<std::int32_t> light_tet_;         // tet containing each point light, -1 if none
+  optics::GaussLegendreRule gauss_;             // near_order nodes on [-1, 1]
   std::optional<PhaseAngleTable> phase_table_;  // band-mean phase in Kulla-Fajardo's angle
 };
 

@@ -125,7 +125,9 @@ BandSpectrum DirectLight::in_scatter(const ViewSegment& seg, std::uint64_t seed)
     // Area and other lights: one segment, the whole of it in seg.tet (which scatters: `any`).
     area_in_scatter(
         l, seg, rng, [](const Equiangular&, const glm::dvec3&, double u, double&) { return u; },
-        [&](double) { return Piece{0, seg.tet}; },
+        [&](double) {
+          return Piece{0, seg.tet};
+        },
         [&](std::size_t, double s, const glm::dvec3& wi, const BandSpectrum& value, double weight) {
           scatter(s, wi, value, weight);
         });
@@ -133,8 +135,8 @@ BandSpectrum DirectLight::in_scatter(const ViewSegment& seg, std::uint64_t seed)
   return sum;
 }
 
-BandSpectrum DirectLight::in_scatter_path(const glm::dvec3& o, const glm::dvec3& dir,
-                                          std::span<const PathSegment> segs, std::uint64_t seed) const {
+BandSpectrum DirectLight::in_scatter_path(const glm::dvec3& o, const glm::dvec3& dir, std::span<const PathSegment> segs,
+                                          std::uint64_t seed) const {
   const int nb = num_bands();
   BandSpectrum sum(nb);
   if (medium_.is_vacuum() || !medium_.scatters() || segs.empty()) return sum;
@@ -163,8 +165,7 @@ BandSpectrum DirectLight::in_scatter_path(const glm::dvec3& o, const glm::dvec3&
   // value weight. The segment holding s is found by binary search; a sample in no segment (a
   // gap, outside the fluid) carries no medium and adds nothing, which keeps it unbiased.
   auto locate = [&](double s) -> std::ptrdiff_t {
-    const auto it = std::lower_bound(segs.begin(), segs.end(), s,
-                                     [](const PathSegment& g, double v) { return g.t1 < v; });
+    const auto it = std::lower_bound(segs.begin(), segs.end(), s, [](const PathSegment& g, double v) { return g.t1 < v; });
     if (it == segs.end() || s < it->t0 || it->tet < 0 || !(it->t1 > it->t0)) return -1;
     return it - segs.begin();
   };
@@ -206,8 +207,8 @@ BandSpectrum DirectLight::in_scatter_path(const glm::dvec3& o, const glm::dvec3&
       double v = 0;
       for (int band = 0; band < nb; ++band) {
         const double beta = medium_.extinction(g.tet, band);
-        v += medium_.sigma_s(g.tet, band) * std::exp(-(tau[std::size_t(i) * nbs + std::size_t(band)] +
-                                                         beta * (sm - g.t0) + beta * r));
+        v += medium_.sigma_s(g.tet, band) *
+            std::exp(-(tau[std::size_t(i) * nbs + std::size_t(band)] + beta * (sm - g.t0) + beta * r));
       }
       w[std::size_t(k)] = v;
       wmax = std::max(wmax, v);
@@ -281,8 +282,8 @@ BandSpectrum DirectLight::in_scatter_path(const glm::dvec3& o, const glm::dvec3&
   return sum;
 }
 
-ViewRay DirectLight::in_scatter_ray(const glm::dvec3& origin, const glm::dvec3& dir, double t_max,
-                                    std::int32_t start_tet, std::uint64_t seed) const {
+ViewRay DirectLight::in_scatter_ray(const glm::dvec3& origin, const glm::dvec3& dir, double t_max, std::int32_t start_tet,
+                                    std::uint64_t seed) const {
   const int nb = num_bands();
   ViewRay out{BandSpectrum(nb), BandSpectrum(nb, 1.0), {}};
   const glm::dvec3 d = glm::normalize(dir);

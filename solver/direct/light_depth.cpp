@@ -106,7 +106,7 @@ LightDepth::LightDepth(const mesh::TetWalker& walker, const MediumOptics& medium
         return !thick;
       });
       const bool reached = thick || w.end == mesh::WalkEnd::MaxDistance ||
-                           (w.end == mesh::WalkEnd::Boundary && w.t_exit >= r * (1.0 - settings.tolerance));
+          (w.end == mesh::WalkEnd::Boundary && w.t_exit >= r * (1.0 - settings.tolerance));
       if (reached) {
         for (std::size_t b = 0; b < nb; ++b) g[b] = tau[b] / r;
         continue;
@@ -119,11 +119,10 @@ LightDepth::LightDepth(const mesh::TetWalker& walker, const MediumOptics& medium
       // as seen, with the path-mean extinction of the part walked.
       const glm::dvec3 out = to / r;
       const SceneLight& l = lights[node.light];
-      const bool emits = l.kind == SceneLight::Kind::Point ? l.point->luminous_intensity(out) > 0
-                                                           : glm::dot(out, node.normal) > 0;
+      const bool emits =
+          l.kind == SceneLight::Kind::Point ? l.point->luminous_intensity(out) > 0 : glm::dot(out, node.normal) > 0;
       if (emits) continue;  // stays +inf: a real shadow
-      for (std::size_t b = 0; b < nb; ++b)
-        g[b] = w.t_exit > 1e-12 ? tau[b] / w.t_exit : medium.extinction(node.tet, int(b));
+      for (std::size_t b = 0; b < nb; ++b) g[b] = w.t_exit > 1e-12 ? tau[b] / w.t_exit : medium.extinction(node.tet, int(b));
     }
   }
   seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

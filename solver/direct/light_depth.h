@@ -34,15 +34,15 @@
 namespace vst::direct {
 
 struct LightDepthSettings {
-  int scatter_nodes = 2;   // k: k x k nodes per area emitter for single scattering
-  int surface_nodes = 4;   // k: k x k nodes per area emitter for wall shading
-  double tolerance = 1e-9; // relative reach tolerance of a walk (transmittance.h)
+  int scatter_nodes = 2;    // k: k x k nodes per area emitter for single scattering
+  int surface_nodes = 4;    // k: k x k nodes per area emitter for wall shading
+  double tolerance = 1e-9;  // relative reach tolerance of a walk (transmittance.h)
 };
 
 struct LightNode {
-  std::size_t light = 0;      // index in SceneLights
-  glm::dvec3 position{0};     // m
-  std::int32_t tet = -1;      // tet containing position (-1: outside the fluid, sees nothing)
+  std::size_t light = 0;   // index in SceneLights
+  glm::dvec3 position{0};  // m
+  std::int32_t tet = -1;   // tet containing position (-1: outside the fluid, sees nothing)
   bool for_scatter = true, for_surface = true;
   // Area nodes: cell-mean radiance (cd/m^2 per band) times the cell area (m^2); emits along
   // `normal` (unit, into the fluid) with the cosine law.

@@ -19,8 +19,12 @@ MediumOptics MediumOptics::vacuum(int num_bands) {
 
 MediumOptics::MediumOptics(int num_bands, std::vector<double> kappa, std::vector<double> sigma_s,
                            std::vector<optics::PhaseFunction> phase, std::vector<double> emission)
-    : bands_(num_bands), vacuum_(false), kappa_(std::move(kappa)), sigma_s_(std::move(sigma_s)),
-      emission_(std::move(emission)), phase_(std::move(phase)) {
+    : bands_(num_bands),
+      vacuum_(false),
+      kappa_(std::move(kappa)),
+      sigma_s_(std::move(sigma_s)),
+      emission_(std::move(emission)),
+      phase_(std::move(phase)) {
   require(num_bands > 0 && num_bands <= optics::kMaxBands, "MediumOptics: band count out of range");
   require(kappa_.size() == sigma_s_.size() && kappa_.size() % std::size_t(num_bands) == 0,
           "MediumOptics: kappa and sigma_s need tets x bands values");
@@ -36,9 +40,8 @@ MediumOptics::MediumOptics(int num_bands, std::vector<double> kappa, std::vector
   if (std::all_of(emission_.begin(), emission_.end(), [](double e) { return e == 0; })) emission_.clear();
 }
 
-MediumOptics MediumOptics::homogeneous(std::size_t num_tets, std::span<const double> kappa,
-                                       std::span<const double> sigma_s, std::vector<optics::PhaseFunction> phase,
-                                       std::span<const double> emission) {
+MediumOptics MediumOptics::homogeneous(std::size_t num_tets, std::span<const double> kappa, std::span<const double> sigma_s,
+                                       std::vector<optics::PhaseFunction> phase, std::span<const double> emission) {
   const std::size_t nb = kappa.size();
   require(sigma_s.size() == nb && (emission.empty() || emission.size() == nb), "MediumOptics: one value per band");
   std::vector<double> k(num_tets * nb), s(num_tets * nb), e(emission.empty() ? 0 : num_tets * nb);
@@ -72,8 +75,8 @@ MediumOptics MediumOptics::from_stored(std::span<const double> stored, const opt
   return MediumOptics(nb, std::move(k), std::move(s), std::move(phase), std::move(e));
 }
 
-MediumOptics MediumOptics::from_mesh_file(const mesh::MeshFile& file, std::size_t frame,
-                                          const MediumSettings& medium, const optics::BandSet& bands) {
+MediumOptics MediumOptics::from_mesh_file(const mesh::MeshFile& file, std::size_t frame, const MediumSettings& medium,
+                                          const optics::BandSet& bands) {
   if (medium.type == MediumSettings::Type::None || file.medium_frames.empty()) return vacuum(bands.size());
   require(frame < file.medium_frames.size(), "MediumOptics: frame index out of range");
   require(file.medium_frames[frame].size() == file.mesh.num_tets(), "MediumOptics: frame size differs from tet count");

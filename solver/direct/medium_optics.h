@@ -41,9 +41,8 @@ public:
   MediumOptics(int num_bands, std::vector<double> kappa, std::vector<double> sigma_s,
                std::vector<optics::PhaseFunction> phase, std::vector<double> emission = {});
   // The same coefficients (per band) in each of num_tets tets.
-  static MediumOptics homogeneous(std::size_t num_tets, std::span<const double> kappa,
-                                  std::span<const double> sigma_s, std::vector<optics::PhaseFunction> phase,
-                                  std::span<const double> emission = {});
+  static MediumOptics homogeneous(std::size_t num_tets, std::span<const double> kappa, std::span<const double> sigma_s,
+                                  std::vector<optics::PhaseFunction> phase, std::span<const double> emission = {});
   // One stored frame (per tet, in `soot`'s settings().quantity) through the soot optics.
   // gas_temperature (K) > 0 adds grey emission when `bands` is the grey band set.
   static MediumOptics from_stored(std::span<const double> stored, const optics::SootOptics& soot,

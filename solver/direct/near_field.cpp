@@ -61,12 +61,12 @@ double homogeneous_mean(double beta, double length) {
 struct Sector {
   const lights::PointLikeLight* light;
   glm::dvec3 c, foot, e1, e2, n;
-  glm::dvec3 v[3];       // the face's vertices
+  glm::dvec3 v[3];        // the face's vertices
   double delta, p, phi0;  // distance to the plane, foot-edge distance, edge normal angle
-  double inv_area2;      // 1 / |(v1 - v0) x (v2 - v0)| . n
+  double inv_area2;       // 1 / |(v1 - v0) x (v2 - v0)| . n
   const optics::GaussLegendreRule* gl;
   int bands;
-  const double* beta;    // per band, of the light's tet
+  const double* beta;  // per band, of the light's tet
 
   // delta ∫_0^V I phi_k dv (and w-weighted) along direction phi, V from the edge.
   void radial(double phi, double weight, Moments& m) const {
@@ -131,7 +131,8 @@ void DirectLight::near_field(std::size_t li, std::int32_t tet, double* g, double
   double scale = 0;
   for (int i = 0; i < 4; ++i)
     for (int j = i + 1; j < 4; ++j)
-      scale = std::max(scale, glm::length(mesh_.points[std::size_t(tv[std::size_t(i)])] - mesh_.points[std::size_t(tv[std::size_t(j)])]));
+      scale = std::max(
+          scale, glm::length(mesh_.points[std::size_t(tv[std::size_t(i)])] - mesh_.points[std::size_t(tv[std::size_t(j)])]));
   // beta of H: the light's own tet, so R = 1 wherever the rays stay in the light's medium.
   double beta[optics::kMaxBands] = {};
   for (int band = 0; band < nb; ++band) beta[band] = light_tet_[li] >= 0 ? medium_.extinction(light_tet_[li], band) : 0.0;
@@ -182,8 +183,8 @@ void DirectLight::near_field(std::size_t li, std::int32_t tet, double* g, double
       for (std::size_t k = 0; k < m.size(); ++k) m[k] += orient * r[k];
     }
     // R = Tbar / H at the vertices and edge midpoints (one walk from the light each).
-    const glm::dvec3 nodes[6] = {s.v[0], s.v[1], s.v[2], 0.5 * (s.v[0] + s.v[1]), 0.5 * (s.v[1] + s.v[2]),
-                                 0.5 * (s.v[2] + s.v[0])};
+    const glm::dvec3 nodes[6] = {
+        s.v[0], s.v[1], s.v[2], 0.5 * (s.v[0] + s.v[1]), 0.5 * (s.v[1] + s.v[2]), 0.5 * (s.v[2] + s.v[0])};
     for (int k = 0; k < 6; ++k) {
       double tbar[optics::kMaxBands];
       mean_transmittance(walker_, medium_, c, light_tet_[li], nodes[k], tbar);

@@ -41,9 +41,9 @@ glm::dvec2 square_to_triangle(glm::dvec2 u);
 class PhaseAngleTable {
 public:
   explicit PhaseAngleTable(const std::vector<double>& h_at_midpoints);  // h > 0 per bin
-  double cdf(double theta) const;     // ∫_{-pi/2}^{theta} h, rad sr^-1
-  double inverse(double c) const;     // theta with cdf(theta) = c
-  double density(double theta) const; // h of theta's bin
+  double cdf(double theta) const;                                       // ∫_{-pi/2}^{theta} h, rad sr^-1
+  double inverse(double c) const;                                       // theta with cdf(theta) = c
+  double density(double theta) const;                                   // h of theta's bin
 
 private:
   std::vector<double> h_, c_;  // per bin; c_ has bins + 1 entries

@@ -31,12 +31,12 @@ namespace vst::direct {
 struct SceneLight {
   enum class Kind { Point, Area, Other };
   Kind kind = Kind::Other;
-  const lights::LightSource* source = nullptr;       // always set
-  const lights::PointLikeLight* point = nullptr;     // Kind::Point
-  const lights::RectangleEmitter* area = nullptr;    // Kind::Area
-  double cone_cos = -1;                              // -, see above
-  glm::dvec3 cone_axis{0};                           // -, unit spot axis where cone_cos > 0
-  int region = -1;                                   // the [[surface]] region of an area light, or -1
+  const lights::LightSource* source = nullptr;     // always set
+  const lights::PointLikeLight* point = nullptr;   // Kind::Point
+  const lights::RectangleEmitter* area = nullptr;  // Kind::Area
+  double cone_cos = -1;                            // -, see above
+  glm::dvec3 cone_axis{0};                         // -, unit spot axis where cone_cos > 0
+  int region = -1;                                 // the [[surface]] region of an area light, or -1
 };
 
 class SceneLights {

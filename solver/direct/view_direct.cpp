@@ -21,7 +21,12 @@ constexpr double kWeightFloor = 1e-12;  // barycentric weight below which a vert
 
 ViewDirect::ViewDirect(const mesh::TetWalker& walker, const MediumOptics& medium, const SceneLights& lights,
                        const LightDepth& depth, ViewDirectSettings settings)
-    : walker_(walker), mesh_(walker.mesh()), medium_(medium), lights_(lights), depth_(depth), settings_(settings),
+    : walker_(walker),
+      mesh_(walker.mesh()),
+      medium_(medium),
+      lights_(lights),
+      depth_(depth),
+      settings_(settings),
       transmittance_(walker, medium) {
   require(settings.order >= 1 && settings.order <= 16 && settings.max_panel_angle > 0,
           "ViewDirectSettings: order in 1..16 and max_panel_angle > 0");

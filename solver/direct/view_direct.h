@@ -43,14 +43,13 @@ struct ViewDirectSettings {
 class ViewDirect {
 public:
   // walker, medium, lights and depth must outlive this object; depth built from the same.
-  ViewDirect(const mesh::TetWalker& walker, const MediumOptics& medium, const SceneLights& lights,
-             const LightDepth& depth, ViewDirectSettings settings = {});
+  ViewDirect(const mesh::TetWalker& walker, const MediumOptics& medium, const SceneLights& lights, const LightDepth& depth,
+             ViewDirectSettings settings = {});
 
   int num_bands() const { return medium_.num_bands(); }
   // Single scattering reaching `origin` along unit dir, eye transmittance applied; segments as
   // for DirectLight::in_scatter_path (sorted, contiguous, up to the wall or the cut-off).
-  BandSpectrum in_scatter_path(const glm::dvec3& origin, const glm::dvec3& dir,
-                               std::span<const PathSegment> segments) const;
+  BandSpectrum in_scatter_path(const glm::dvec3& origin, const glm::dvec3& dir, std::span<const PathSegment> segments) const;
   // Direct irradiance (lx) on the plane of unit `normal` at x (x.tet: the tet the view ray
   // ended in; x.boundary_face: the wall face), from the surface nodes.
   BandSpectrum irradiance(const ScenePoint& x, const glm::dvec3& normal) const;
@@ -62,8 +61,8 @@ private:
   void barycentric(std::int32_t t, const glm::dvec3& p, double* lambda) const;
   // Transmittance node -> x per band (x in tet t with barycentrics lambda).
   // Returns false (T = 0) where every weighted vertex is blocked.
-  bool light_transmittance(std::size_t node, const ScenePoint& x, const double* lambda, const glm::dvec3& wi,
-                           double r, double* T) const;
+  bool light_transmittance(std::size_t node, const ScenePoint& x, const double* lambda, const glm::dvec3& wi, double r,
+                           double* T) const;
   // What node n sends towards x along -wi, before transmittance and 1/r^2 (cd per band).
   bool emitted(std::size_t node, const glm::dvec3& wi, double* value) const;
 

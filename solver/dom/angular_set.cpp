@@ -140,7 +140,8 @@ AngularSet level_symmetric(int N) {
     double lo = best - 0.001, hi = best + 0.001;
     for (int it = 0; it < 60; ++it) {
       const double a = lo + 0.381966 * (hi - lo), b = hi - 0.381966 * (hi - lo);
-      if (min_w(a) > min_w(b)) hi = b; else lo = a;
+      if (min_w(a) > min_w(b)) hi = b;
+      else lo = a;
     }
     double res = 0;
     std::tie(u, res) = weights_at(0.5 * (lo + hi));
@@ -150,7 +151,8 @@ AngularSet level_symmetric(int N) {
   std::vector<glm::dvec3> d;
   std::vector<double> w;
   for (std::size_t p = 0; p < pts.size(); ++p) {
-    d.push_back(glm::normalize(glm::dvec3{mu[std::size_t(pts[p][0])], mu[std::size_t(pts[p][1])], mu[std::size_t(pts[p][2])]}));
+    d.push_back(
+        glm::normalize(glm::dvec3{mu[std::size_t(pts[p][0])], mu[std::size_t(pts[p][1])], mu[std::size_t(pts[p][2])]}));
     w.push_back(u[1 + cls[p]]);
     require(w.back() > 0, "level_symmetric: a non-positive weight");
   }
@@ -162,9 +164,7 @@ AngularSet level_symmetric(int N) {
 
 AngularSet thurgood(int N) {
   require(N >= 1, "thurgood: N >= 1");
-  auto node = [&](int i, int j) {
-    return glm::normalize(glm::dvec3{double(i), double(j), double(N - i - j)} / double(N));
-  };
+  auto node = [&](int i, int j) { return glm::normalize(glm::dvec3{double(i), double(j), double(N - i - j)} / double(N)); };
   // Solid angle of the spherical triangle a b c (Van Oosterom & Strackee 1983).
   auto solid_angle = [](const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
     const double num = std::abs(glm::dot(a, glm::cross(b, c)));
@@ -191,7 +191,7 @@ AngularSet thurgood(int N) {
 namespace {
 // One finite volume th1..th2 x ph1..ph2: normalised mean direction and exact solid angle.
 void add_volume(double th1, double th2, double ph1, double ph2, AngularSet& s) {
-  const double i2 = (th2 - th1) / 2 - (std::sin(2 * th2) - std::sin(2 * th1)) / 4;  // ∫ sin^2
+  const double i2 = (th2 - th1) / 2 - (std::sin(2 * th2) - std::sin(2 * th1)) / 4;        // ∫ sin^2
   const double i3 = (std::sin(th2) * std::sin(th2) - std::sin(th1) * std::sin(th1)) / 2;  // ∫ sin cos
   const glm::dvec3 D{(std::sin(ph2) - std::sin(ph1)) * i2, (std::cos(ph1) - std::cos(ph2)) * i2, (ph2 - ph1) * i3};
   s.dir.push_back(glm::normalize(D));

@@ -62,8 +62,8 @@ struct Context {
       for (int a = 0; a < 3; ++a)
         if (std::abs(n[a]) > 1 - 1e-9) axis = a;
       if (axis < 0)
-        throw Error(ErrorCategory::CaseFile, "DOM: a mirror boundary face is not axis-aligned (boundary face " +
-                                                 std::to_string(b) + ")");
+        throw Error(ErrorCategory::CaseFile,
+                    "DOM: a mirror boundary face is not axis-aligned (boundary face " + std::to_string(b) + ")");
       mirror_face.push_back(b);
       mirror_axis.push_back(axis);
     }
@@ -123,7 +123,8 @@ public:
         const std::size_t k = (t * std::size_t(nb) + std::size_t(band)) * 3;
         const glm::dvec3 qd{p.tet_direct.flux[k], p.tet_direct.flux[k + 1], p.tet_direct.flux[k + 2]};
         const double f = (!isotropic_ && c.settings.first_collision_shape && G > 0 && glm::length(qd) > 0)
-                             ? std::clamp(glm::length(qd) / G, 0.0, 1.0) : 0.0;
+            ? std::clamp(glm::length(qd) / G, 0.0, 1.0)
+            : 0.0;
         s1iso_[t] = S1 * (1 - f) / kFourPi;
         if (f > 0) {
           qhat_[t] = glm::normalize(qd);
@@ -204,29 +205,30 @@ public:
         bin.resize(nbf);
       });
 #pragma omp for schedule(dynamic, 1)
-      for (std::size_t m = 0; m < M; ++m) capture.run(std::int64_t(m), [&] {
-        const glm::dvec3 s = c_.q.dir[m];
-        for (std::size_t t = 0; t < T; ++t) {
-          double v = 0;
-          if (scatters_) v = sigma_[t] * (isotropic_ ? x[t] / kFourPi : scat[m * T + t]);
-          if (external) {
-            v += emis_[t] + s1iso_[t];
-            if (s1col_[t] > 0) v += s1col_[t] * phase_->eval(glm::dot(s, qhat_[t]));
+      for (std::size_t m = 0; m < M; ++m)
+        capture.run(std::int64_t(m), [&] {
+          const glm::dvec3 s = c_.q.dir[m];
+          for (std::size_t t = 0; t < T; ++t) {
+            double v = 0;
+            if (scatters_) v = sigma_[t] * (isotropic_ ? x[t] / kFourPi : scat[m * T + t]);
+            if (external) {
+              v += emis_[t] + s1iso_[t];
+              if (s1col_[t] > 0) v += s1col_[t] * phase_->eval(glm::dot(s, qhat_[t]));
+            }
+            src[t] = v;
           }
-          src[t] = v;
-        }
-        // Diffuse walls emit J / H_in (the flux entering is exactly J A); J is an unknown where
-        // walls reflect, else the fixed exitance.
-        for (std::size_t b = 0; b < nbf; ++b)
-          bin[b] = c_.face_is_mirror[b] ? 0.0
-                   : reflects_        ? x[j_off_ + b] / c_.h_in[b]
-                   : external         ? jext_[b] / c_.h_in[b]
-                                      : 0.0;
-        for (std::size_t k = 0; k < c_.mirror_face.size(); ++k) bin[c_.mirror_face[k]] = x[mir_off_ + k * M + m];
-        updates += sweep_direction(c_.geo, c_.orders[m], c_.settings.scheme, s, src.data(), beta_.data(), bin.data(),
-                                   x.data() + lag_off_ + c_.lag_offset[m], psi_.data() + m * T, face.data(),
-                                   bout_.data() + m * nbf, y.data() + lag_off_ + c_.lag_offset[m]);
-      });
+          // Diffuse walls emit J / H_in (the flux entering is exactly J A); J is an unknown where
+          // walls reflect, else the fixed exitance.
+          for (std::size_t b = 0; b < nbf; ++b)
+            bin[b] = c_.face_is_mirror[b] ? 0.0
+                : reflects_               ? x[j_off_ + b] / c_.h_in[b]
+                : external                ? jext_[b] / c_.h_in[b]
+                                          : 0.0;
+          for (std::size_t k = 0; k < c_.mirror_face.size(); ++k) bin[c_.mirror_face[k]] = x[mir_off_ + k * M + m];
+          updates += sweep_direction(c_.geo, c_.orders[m], c_.settings.scheme, s, src.data(), beta_.data(), bin.data(),
+                                     x.data() + lag_off_ + c_.lag_offset[m], psi_.data() + m * T, face.data(),
+                                     bout_.data() + m * nbf, y.data() + lag_off_ + c_.lag_offset[m]);
+        });
     }
     capture.rethrow();
     updates_ += updates;
@@ -291,8 +293,7 @@ bool any_anisotropic(const transport::TransportProblem& p) {
 
 // Phase 1, set up: the stored SH order (anisotropic scattering in any band needs the
 // expansion, isotropic stores order 0) and zeroed collided fields of the frame.
-transport::TransportResult empty_result(const transport::TransportProblem& p, const DomSettings& s,
-                                        const Context& c) {
+transport::TransportResult empty_result(const transport::TransportProblem& p, const DomSettings& s, const Context& c) {
   const std::size_t T = c.geo.num_tets(), np = p.num_patches();
   const int nb = p.num_bands;
   transport::TransportResult r;
@@ -398,8 +399,8 @@ void check_positive(const Context& c, const std::vector<double>& psi, int band) 
       const double v = psi[m * T + t];
       if (!std::isfinite(v) || v < 0) {
         std::ostringstream os;
-        os << "DOM: radiance " << v << " in tet " << t << ", direction " << m << " (" << c.q.dir[m].x << ", "
-           << c.q.dir[m].y << ", " << c.q.dir[m].z << "), band " << band;
+        os << "DOM: radiance " << v << " in tet " << t << ", direction " << m << " (" << c.q.dir[m].x << ", " << c.q.dir[m].y
+           << ", " << c.q.dir[m].z << "), band " << band;
         throw Error(ErrorCategory::Numerical, os.str());
       }
     }
@@ -408,8 +409,8 @@ void check_positive(const Context& c, const std::vector<double>& psi, int band) 
 // Phase 4, store: one band's G, q and SH source per tet (c_k = sigma_s chi_l L_k, plus the
 // emission in c_0) and its wall irradiance and indirect radiance per patch, from the
 // angular field psi of the final sweep.
-void store_band(const transport::TransportProblem& p, const Context& c, const BandSystem& sys, int band,
-                int sh_order, const std::vector<double>& Y, solver::FrameSolution& f) {
+void store_band(const transport::TransportProblem& p, const Context& c, const BandSystem& sys, int band, int sh_order,
+                const std::vector<double>& Y, solver::FrameSolution& f) {
   const std::size_t T = c.geo.num_tets(), M = c.q.size(), nbf = c.geo.num_boundary_faces(), np = p.num_patches();
   const int nb = p.num_bands;
   const int K = (sh_order + 1) * (sh_order + 1);
@@ -498,7 +499,8 @@ void report(const transport::TransportProblem& p, const Context& c, const Totals
             transport::TransportResult& r) {
   const std::size_t T = c.geo.num_tets(), M = c.q.size();
   if (!tot.any_scatter) r.left_out.push_back("no scattering: no iteration on the gas source");
-  if (!tot.any_reflect && c.mirror_face.empty()) r.left_out.push_back("black walls: no wall-radiosity unknowns (exitance enters as a fixed boundary value)");
+  if (!tot.any_reflect && c.mirror_face.empty())
+    r.left_out.push_back("black walls: no wall-radiosity unknowns (exitance enters as a fixed boundary value)");
   if (!any_anisotropic(p)) r.left_out.push_back("isotropic phase function: tet_source stored at SH order 0");
   if (!p.has_tet_direct()) r.left_out.push_back("no first-collision source (no light of the direct engine)");
   std::size_t lagged = c.lag_offset.back();

@@ -32,8 +32,8 @@ void axpy(double alpha, const std::vector<double>& x, std::vector<double>& y) {
 }
 }  // namespace
 
-KrylovResult gmres(const LinearOperator& A, const std::vector<double>& b, std::vector<double>& x, int restart,
-                   int max_apply, double tolerance, const std::function<void(int)>& on_apply) {
+KrylovResult gmres(const LinearOperator& A, const std::vector<double>& b, std::vector<double>& x, int restart, int max_apply,
+                   double tolerance, const std::function<void(int)>& on_apply) {
   KrylovResult res;
   const std::size_t n = b.size();
   const double bnorm = norm(b);

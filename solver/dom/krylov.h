@@ -27,8 +27,8 @@ struct KrylovResult {
 using LinearOperator = std::function<void(const std::vector<double>& x, std::vector<double>& y)>;
 
 // Solves A x = b from the given x; `on_apply` (may be empty) is called after each application.
-KrylovResult gmres(const LinearOperator& A, const std::vector<double>& b, std::vector<double>& x, int restart,
-                   int max_apply, double tolerance, const std::function<void(int)>& on_apply = {});
+KrylovResult gmres(const LinearOperator& A, const std::vector<double>& b, std::vector<double>& x, int restart, int max_apply,
+                   double tolerance, const std::function<void(int)>& on_apply = {});
 
 // Deterministic parallel dot product and norm.
 double dot(const std::vector<double>& a, const std::vector<double>& b);

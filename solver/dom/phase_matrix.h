@@ -30,8 +30,8 @@ namespace vst::dom {
 
 struct PhaseMatrix {
   int size = 0;
-  std::vector<double> P;        // [i * size + j]
-  double energy_error = 0;      // after renormalisation
+  std::vector<double> P;    // [i * size + j]
+  double energy_error = 0;  // after renormalisation
   double asymmetry_error = 0;
   double raw_energy_error = 0;  // of the plain sampled p (for reports)
   double raw_asymmetry_error = 0;

@@ -19,8 +19,9 @@ SweepGeometry::SweepGeometry(const mesh::TetMesh& m) : mesh(m) {
     for (int f = 0; f < 4; ++f) {
       const auto v = m.tet_face(t, f);
       // Outward (right-hand rule of tet_face), |A| = face area.
-      area[t][std::size_t(f)] = 0.5 * glm::cross(m.points[std::size_t(v[1])] - m.points[std::size_t(v[0])],
-                                                 m.points[std::size_t(v[2])] - m.points[std::size_t(v[0])]);
+      area[t][std::size_t(f)] = 0.5 *
+          glm::cross(m.points[std::size_t(v[1])] - m.points[std::size_t(v[0])],
+                     m.points[std::size_t(v[2])] - m.points[std::size_t(v[0])]);
     }
   }
   // Shared faces: the lower-index tet's vector, negated, on the other side, so the flux leaving
@@ -30,7 +31,8 @@ SweepGeometry::SweepGeometry(const mesh::TetMesh& m) : mesh(m) {
       const std::int32_t u = m.neighbors[t][std::size_t(f)];
       if (u < 0 || std::size_t(u) < t) continue;
       for (int h = 0; h < 4; ++h)
-        if (m.neighbors[std::size_t(u)][std::size_t(h)] == std::int32_t(t)) area[std::size_t(u)][std::size_t(h)] = -area[t][std::size_t(f)];
+        if (m.neighbors[std::size_t(u)][std::size_t(h)] == std::int32_t(t))
+          area[std::size_t(u)][std::size_t(h)] = -area[t][std::size_t(f)];
     }
   const std::size_t nb = m.boundary_faces.size();
   area_norm.resize(nb);

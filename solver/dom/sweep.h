@@ -68,8 +68,8 @@ struct LaggedFace {
 };
 
 struct SweepOrder {
-  std::vector<std::int32_t> order;   // every tet once, upwind first
-  std::vector<LaggedFace> lagged;    // sorted by position
+  std::vector<std::int32_t> order;  // every tet once, upwind first
+  std::vector<LaggedFace> lagged;   // sorted by position
 };
 
 // Upwind order for direction s (Kahn's topological sort, FIFO from the lowest index; when no

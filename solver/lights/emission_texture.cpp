@@ -30,7 +30,8 @@ EmissionTexture::EmissionTexture(int width, int height, std::vector<glm::dvec3> 
 EmissionTexture EmissionTexture::load(const std::filesystem::path& file) {
   auto input = OIIO::ImageInput::open(file.string());
   if (!input)
-    throw Error(ErrorCategory::InputFile, "cannot read texture: " + OIIO::geterror(), SourceLocation{file.string(), 0, 0, {}});
+    throw Error(ErrorCategory::InputFile, "cannot read texture: " + OIIO::geterror(),
+                SourceLocation{file.string(), 0, 0, {}});
   const OIIO::ImageSpec& spec = input->spec();
   const int w = spec.width, h = spec.height, nc = spec.nchannels;
   if (w <= 0 || h <= 0 || nc < 1)
@@ -40,9 +41,11 @@ EmissionTexture EmissionTexture::load(const std::filesystem::path& file) {
     throw Error(ErrorCategory::InputFile, "cannot decode texture: " + input->geterror(),
                 SourceLocation{file.string(), 0, 0, {}});
   const bool is_float = spec.format.basetype == OIIO::TypeDesc::FLOAT || spec.format.basetype == OIIO::TypeDesc::HALF ||
-                        spec.format.basetype == OIIO::TypeDesc::DOUBLE;
+      spec.format.basetype == OIIO::TypeDesc::DOUBLE;
   const bool srgb = !is_float && !declares_linear(spec);
-  auto decode = [srgb](float v) { return srgb ? optics::srgb_to_linear(std::clamp<double>(v, 0.0, 1.0)) : std::max<double>(v, 0.0); };
+  auto decode = [srgb](float v) {
+    return srgb ? optics::srgb_to_linear(std::clamp<double>(v, 0.0, 1.0)) : std::max<double>(v, 0.0);
+  };
   std::vector<glm::dvec3> texels(static_cast<std::size_t>(w) * h);
   for (std::size_t i = 0; i < texels.size(); ++i) {
     const float* p = &pixels[i * static_cast<std::size_t>(nc)];
@@ -60,7 +63,8 @@ glm::dvec3 EmissionTexture::lookup(glm::dvec2 uv) const {
   auto at = [&](int x, int y) -> const glm::dvec3& {
     return texel(std::clamp(x, 0, width_ - 1), std::clamp(y, 0, height_ - 1));
   };
-  return (1 - ty) * ((1 - tx) * at(x0, y0) + tx * at(x0 + 1, y0)) + ty * ((1 - tx) * at(x0, y0 + 1) + tx * at(x0 + 1, y0 + 1));
+  return (1 - ty) * ((1 - tx) * at(x0, y0) + tx * at(x0 + 1, y0)) +
+      ty * ((1 - tx) * at(x0, y0 + 1) + tx * at(x0 + 1, y0 + 1));
 }
 
 }  // namespace vst::lights

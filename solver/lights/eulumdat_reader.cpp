@@ -21,9 +21,9 @@ public:
 
   const TextLine& at(std::size_t index, const std::string& what) const {
     if (index >= lines_.size())
-      photometric_error(file_, lines_.empty() ? 0 : lines_.back().number,
-                        "truncated EULUMDAT file: ends where " + what + " (line " + std::to_string(index + 1) +
-                            ") was expected");
+      photometric_error(
+          file_, lines_.empty() ? 0 : lines_.back().number,
+          "truncated EULUMDAT file: ends where " + what + " (line " + std::to_string(index + 1) + ") was expected");
     return lines_[index];
   }
 
@@ -80,8 +80,9 @@ PhotometricData parse_eulumdat(const std::string& text, const std::filesystem::p
   if (mc < 1) photometric_error(file, ldt.at(3, "").number, "Mc must be >= 1");
   if (ng < 2) photometric_error(file, ldt.at(5, "").number, "Ng must be >= 2");
   if ((isym == 2 && mc % 2 != 0) || ((isym == 3 || isym == 4) && mc % 4 != 0))
-    photometric_error(file, ldt.at(3, "").number,
-                      "Mc = " + std::to_string(mc) + " cannot be split as symmetry Isym = " + std::to_string(isym) + " needs");
+    photometric_error(
+        file, ldt.at(3, "").number,
+        "Mc = " + std::to_string(mc) + " cannot be split as symmetry Isym = " + std::to_string(isym) + " needs");
   for (std::size_t i = 12; i <= 20; ++i) ldt.number(i, "luminaire dimension");
   const double lorl = ldt.number(22, "light output ratio LORL");
   const double conversion = ldt.number(23, "conversion factor for luminous intensities");
@@ -120,9 +121,10 @@ PhotometricData parse_eulumdat(const std::string& text, const std::filesystem::p
     case 4: planes.assign(c_angles.begin(), c_angles.begin() + mc / 4 + 1); break;
   }
   const bool ok = (isym != 2 || (near(planes.front(), 0) && near(planes.back(), 180))) &&
-                  (isym != 3 || (near(planes.front(), -90) && near(planes.back(), 90))) &&
-                  (isym != 4 || (near(planes.front(), 0) && near(planes.back(), 90)));
-  if (!ok) photometric_error(file, c_line, "C angles do not give the planes symmetry Isym = " + std::to_string(isym) + " stores");
+      (isym != 3 || (near(planes.front(), -90) && near(planes.back(), 90))) &&
+      (isym != 4 || (near(planes.front(), 0) && near(planes.back(), 90)));
+  if (!ok)
+    photometric_error(file, c_line, "C angles do not give the planes symmetry Isym = " + std::to_string(isym) + " stores");
 
   const double scale = conversion * lamp_flux / 1000.0;
   const std::size_t stored = planes.size();

@@ -20,8 +20,7 @@ std::string trim(const std::string& s) {
 bool starts_with_ci(const std::string& s, const std::string& prefix) {
   if (s.size() < prefix.size()) return false;
   for (std::size_t i = 0; i < prefix.size(); ++i)
-    if (std::toupper(static_cast<unsigned char>(s[i])) != std::toupper(static_cast<unsigned char>(prefix[i])))
-      return false;
+    if (std::toupper(static_cast<unsigned char>(s[i])) != std::toupper(static_cast<unsigned char>(prefix[i]))) return false;
   return true;
 }
 
@@ -183,8 +182,9 @@ PhotometricData parse_ies(const std::string& text, const std::filesystem::path& 
                                            std::vector<double>(static_cast<std::size_t>(n_horizontal)));
     for (int h = 0; h < n_horizontal; ++h)
       for (int v = 0; v < n_vertical; ++v)
-        table[static_cast<std::size_t>(v)][static_cast<std::size_t>(h)] = cd[static_cast<std::size_t>(h)][static_cast<std::size_t>(v)];
-    if (near(horizontal.front(), 0)) mirror_polars(polars, table);       // laterally symmetric
+        table[static_cast<std::size_t>(v)][static_cast<std::size_t>(h)] =
+            cd[static_cast<std::size_t>(h)][static_cast<std::size_t>(v)];
+    if (near(horizontal.front(), 0)) mirror_polars(polars, table);  // laterally symmetric
     if (near(vertical.front(), 0)) mirror_planes(vertical, table, 0, false);
     bool periodic = vertical.back() - vertical.front() >= 360 - kTol;
     if (periodic) {

@@ -32,7 +32,7 @@ struct PhotometricData {
   PhotometricWeb web;
   double rated_flux = -1;  // lm
   std::optional<TiltTable> tilt;
-  std::string format;      // e.g. "IESNA:LM-63-2002", "EULUMDAT"
+  std::string format;  // e.g. "IESNA:LM-63-2002", "EULUMDAT"
   std::filesystem::path file;
 };
 

@@ -36,9 +36,7 @@ double PhotometricLight::luminous_intensity(const glm::dvec3& direction) const {
   return scale_ * data_.web.intensity(to_local(direction));
 }
 
-glm::dvec3 PhotometricLight::sample_direction(glm::dvec2 u, double* pdf) const {
-  return to_world(data_.web.sample(u, pdf));
-}
+glm::dvec3 PhotometricLight::sample_direction(glm::dvec2 u, double* pdf) const { return to_world(data_.web.sample(u, pdf)); }
 
 double PhotometricLight::luminous_flux() const { return scale_ * data_.web.flux(); }
 

@@ -86,8 +86,7 @@ double NumberStream::next(const std::string& what) {
 
 int NumberStream::next_int(const std::string& what) {
   double v = next(what);
-  if (v != std::floor(v) || std::abs(v) > 1e9)
-    photometric_error(file_, last_line_, what + " must be an integer");
+  if (v != std::floor(v) || std::abs(v) > 1e9) photometric_error(file_, last_line_, what + " must be an integer");
   return static_cast<int>(v);
 }
 

@@ -48,8 +48,7 @@ std::size_t find_angle(const std::vector<double>& angles, double a) {
 
 }  // namespace
 
-void mirror_planes(std::vector<double>& planes, std::vector<std::vector<double>>& candela, double axis,
-                   bool wrap_to_turn) {
+void mirror_planes(std::vector<double>& planes, std::vector<std::vector<double>>& candela, double axis, bool wrap_to_turn) {
   auto wrap = [&](double a) {
     if (!wrap_to_turn) return a;
     a = std::fmod(a, 360.0);
@@ -92,7 +91,10 @@ void mirror_polars(std::vector<double>& polars, std::vector<std::vector<double>>
 
 PhotometricWeb::PhotometricWeb(PhotometricSystem system, std::vector<double> planes, std::vector<double> polars,
                                std::vector<std::vector<double>> candela, bool periodic)
-    : system_(system), planes_(std::move(planes)), polars_(std::move(polars)), cd_(std::move(candela)),
+    : system_(system),
+      planes_(std::move(planes)),
+      polars_(std::move(polars)),
+      cd_(std::move(candela)),
       periodic_(periodic || planes_.size() == 1) {
   require(!planes_.empty() && polars_.size() >= 2, "photometric web needs >= 1 plane and >= 2 polar angles");
   require(cd_.size() == planes_.size(), "photometric web: one candela row per plane");
@@ -119,8 +121,7 @@ glm::dvec3 PhotometricWeb::direction(double phi_deg, double theta_deg) const {
   return std::cos(t) * a.pole + std::sin(t) * (std::cos(p) * a.ref + std::sin(p) * a.side);
 }
 
-bool PhotometricWeb::locate(double phi, double theta, std::size_t* plane, double* s, std::size_t* polar,
-                            double* t) const {
+bool PhotometricWeb::locate(double phi, double theta, std::size_t* plane, double* s, std::size_t* polar, double* t) const {
   if (theta < polars_.front() - kEps || theta > polars_.back() + kEps) return false;
   theta = std::clamp(theta, polars_.front(), polars_.back());
   std::size_t j = static_cast<std::size_t>(std::upper_bound(polars_.begin(), polars_.end(), theta) - polars_.begin());

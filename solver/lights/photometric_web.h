@@ -80,8 +80,7 @@ private:
 
 // Reflection of a set of planes about `axis` (deg): adds phi' = 2 axis - phi for every plane,
 // merges, and (periodic) wraps into [0, 360). Used to expand files' lateral symmetries.
-void mirror_planes(std::vector<double>& planes, std::vector<std::vector<double>>& candela, double axis,
-                   bool wrap_to_turn);
+void mirror_planes(std::vector<double>& planes, std::vector<std::vector<double>>& candela, double axis, bool wrap_to_turn);
 // theta' = 180 - theta reflection of the polar angles (Type A/B files giving only H >= 0).
 void mirror_polars(std::vector<double>& polars, std::vector<std::vector<double>>& candela);
 

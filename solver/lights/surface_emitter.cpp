@@ -13,8 +13,9 @@ namespace vst::lights {
 
 SurfaceEmission::SurfaceEmission(const Material& m, const optics::BandSet& bands)
     : SurfaceEmission(m.luminance, m.color,
-                      m.texture.empty() || m.luminance <= 0 ? nullptr
-                                                            : std::make_shared<const EmissionTexture>(EmissionTexture::load(m.texture)),
+                      m.texture.empty() || m.luminance <= 0
+                          ? nullptr
+                          : std::make_shared<const EmissionTexture>(EmissionTexture::load(m.texture)),
                       bands) {}
 
 SurfaceEmission::SurfaceEmission(double luminance, const Rgb& color, std::shared_ptr<const EmissionTexture> texture,

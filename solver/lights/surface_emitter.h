@@ -30,10 +30,10 @@ public:
 
   bool emits() const { return luminance_ > 0; }
   bool textured() const { return texture_ != nullptr; }
-  double mean_luminance() const { return luminance_; }        // cd/m^2
-  BandSpectrum radiance(glm::dvec2 uv) const;                // cd/m^2 per band
-  double luminance(glm::dvec2 uv) const;                     // cd/m^2
-  double min_luminance() const { return min_; }              // over texels
+  double mean_luminance() const { return luminance_; }  // cd/m^2
+  BandSpectrum radiance(glm::dvec2 uv) const;           // cd/m^2 per band
+  double luminance(glm::dvec2 uv) const;                // cd/m^2
+  double min_luminance() const { return min_; }         // over texels
   double max_luminance() const { return max_; }
 
 private:

@@ -16,8 +16,9 @@ void check_sample(const BandSpectrum& s, const std::function<std::string()>& whe
   for (int b = 0; b < s.size(); ++b) {
     const double v = s[b];
     if (std::isfinite(v) && v >= 0) continue;
-    throw Error(ErrorCategory::Numerical, where() + ": band " + std::to_string(b) + " sample " + std::to_string(v) +
-                                              " is " + (std::isfinite(v) ? "negative" : "not finite"));
+    throw Error(ErrorCategory::Numerical,
+                where() + ": band " + std::to_string(b) + " sample " + std::to_string(v) + " is " +
+                    (std::isfinite(v) ? "negative" : "not finite"));
   }
 }
 

@@ -54,8 +54,8 @@ Flight free_flight(const mesh::TetWalker& walker, const direct::MediumOptics& me
   };
   const double inf = std::numeric_limits<double>::infinity();
   const mesh::WalkResult w = from.boundary_face >= 0
-                                 ? walker.walk_from_boundary(from.boundary_face, from.position, dir, inf, visit)
-                                 : walker.walk(from.position, dir, inf, from.tet, visit);
+      ? walker.walk_from_boundary(from.boundary_face, from.position, dir, inf, visit)
+      : walker.walk(from.position, dir, inf, from.tet, visit);
   if (collided) {
     f.end = Flight::End::Collision;
   } else if (w.end == mesh::WalkEnd::Boundary && w.exit_face >= 0) {

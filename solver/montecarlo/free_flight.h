@@ -40,9 +40,9 @@ struct Flight {
     Lost        // the walk could not start or failed (a point outside the fluid, a broken mesh)
   };
   End end = End::Lost;
-  double t = 0;            // m
-  std::int32_t tet = -1;   // tet of the collision / the last tet before the wall
-  std::int32_t face = -1;  // boundary face at the wall
+  double t = 0;              // m
+  std::int32_t tet = -1;     // tet of the collision / the last tet before the wall
+  std::int32_t face = -1;    // boundary face at the wall
   optics::BandSpectrum tau;  // optical depth from the start to t, per band
   std::uint32_t steps = 0;   // tet segments walked
   double t_end = 0;          // m, end of the recorded segments (record != nullptr)

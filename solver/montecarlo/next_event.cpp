@@ -79,8 +79,8 @@ void PathTracer::ray_event(const State& st, const glm::dvec3& o, const glm::dvec
     bool any = false;
     std::array<double, optics::kMaxBands> f{};
     for (int k = 0; k < bands_; ++k) {
-      f[std::size_t(k)] = st.beta[k] * std::exp(-tau[std::size_t(k)]) * medium_.sigma_s(tet, k) *
-                          medium_.phase(k).eval(mu) * I[k] / (r * r);
+      f[std::size_t(k)] =
+          st.beta[k] * std::exp(-tau[std::size_t(k)]) * medium_.sigma_s(tet, k) * medium_.phase(k).eval(mu) * I[k] / (r * r);
       any = any || f[std::size_t(k)] > 0;
     }
     if (!any) continue;

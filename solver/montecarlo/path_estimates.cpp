@@ -89,35 +89,36 @@ std::vector<Estimate> run_items(std::size_t items, const Item& item, PathStats* 
 Estimate PathTracer::radiance(const glm::dvec3& origin, const glm::dvec3& dir, std::int32_t start_tet, int samples,
                               std::uint64_t seed, PathStats* stats) const {
   auto one = [&](std::uint64_t s, PathStats& st) { return sample_radiance(origin, dir, start_tet, s, st); };
-  return run(bands_, samples, seed, one, stats,
-             [&] { return "Monte Carlo radiance of the ray from " + point_text(origin) + " along " + point_text(dir); },
-             true);
+  return run(
+      bands_, samples, seed, one, stats,
+      [&] { return "Monte Carlo radiance of the ray from " + point_text(origin) + " along " + point_text(dir); }, true);
 }
 
 Estimate PathTracer::fluence(const direct::ScenePoint& x, int samples, std::uint64_t seed, PathStats* stats) const {
   const direct::ScenePoint p = located(x);
   auto one = [&](std::uint64_t s, PathStats& st) { return sample_fluence(p, s, st); };
-  return run(bands_, samples, seed, one, stats, [&] { return "Monte Carlo fluence at " + point_text(x.position); }, true);
+  return run(
+      bands_, samples, seed, one, stats, [&] { return "Monte Carlo fluence at " + point_text(x.position); }, true);
 }
 
 Estimate PathTracer::irradiance(const direct::ScenePoint& x, const glm::dvec3& normal, int samples, std::uint64_t seed,
                                 PathStats* stats) const {
   const direct::ScenePoint p = located(x);
   auto one = [&](std::uint64_t s, PathStats& st) { return sample_irradiance(p, normal, s, st); };
-  return run(bands_, samples, seed, one, stats, [&] { return "Monte Carlo irradiance at " + point_text(x.position); },
-             true);
+  return run(
+      bands_, samples, seed, one, stats, [&] { return "Monte Carlo irradiance at " + point_text(x.position); }, true);
 }
 
 Estimate PathTracer::patch_irradiance(std::int32_t patch, int samples, std::uint64_t seed, PathStats* stats) const {
   auto one = [&](std::uint64_t s, PathStats& st) { return sample_patch_irradiance(patch, s, st); };
-  return run(bands_, samples, seed, one, stats,
-             [&] { return "Monte Carlo irradiance of patch " + std::to_string(patch); }, true);
+  return run(
+      bands_, samples, seed, one, stats, [&] { return "Monte Carlo irradiance of patch " + std::to_string(patch); }, true);
 }
 
 Estimate PathTracer::tet_fluence(std::int32_t tet, int samples, std::uint64_t seed, PathStats* stats) const {
   auto one = [&](std::uint64_t s, PathStats& st) { return sample_tet_fluence(tet, s, st); };
-  return run(bands_, samples, seed, one, stats, [&] { return "Monte Carlo fluence of tet " + std::to_string(tet); },
-             true);
+  return run(
+      bands_, samples, seed, one, stats, [&] { return "Monte Carlo fluence of tet " + std::to_string(tet); }, true);
 }
 
 std::vector<Estimate> PathTracer::all_patch_irradiance(int samples, std::uint64_t seed, PathStats* stats) const {
@@ -127,8 +128,9 @@ std::vector<Estimate> PathTracer::all_patch_irradiance(int samples, std::uint64_
         if (patch_faces_[p].empty()) return Estimate{BandSpectrum(bands_), BandSpectrum(bands_), 0, 0, 0};
         auto one = [&](std::uint64_t s, PathStats& ps) { return sample_patch_irradiance(std::int32_t(p), s, ps); };
         PathStats local;
-        Estimate e = run(bands_, samples, mix_seed(seed, p), one, &local,
-                         [&] { return "Monte Carlo irradiance of patch " + std::to_string(p); }, false);
+        Estimate e = run(
+            bands_, samples, mix_seed(seed, p), one, &local,
+            [&] { return "Monte Carlo irradiance of patch " + std::to_string(p); }, false);
         st += local;
         return e;
       },
@@ -141,8 +143,9 @@ std::vector<Estimate> PathTracer::all_tet_fluence(int samples, std::uint64_t see
       [&](std::size_t t, PathStats& st) {
         auto one = [&](std::uint64_t s, PathStats& ps) { return sample_tet_fluence(std::int32_t(t), s, ps); };
         PathStats local;
-        Estimate e = run(bands_, samples, mix_seed(seed, t), one, &local,
-                         [&] { return "Monte Carlo fluence of tet " + std::to_string(t); }, false);
+        Estimate e = run(
+            bands_, samples, mix_seed(seed, t), one, &local,
+            [&] { return "Monte Carlo fluence of tet " + std::to_string(t); }, false);
         st += local;
         return e;
       },

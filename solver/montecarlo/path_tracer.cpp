@@ -48,10 +48,16 @@ PathStats& PathStats::operator+=(const PathStats& o) {
   return *this;
 }
 
-PathTracer::PathTracer(const mesh::TetWalker& walker, const direct::MediumOptics& medium,
-                       const direct::SceneLights& lights, SurfaceProperties surfaces, PathTracerSettings settings)
-    : walker_(walker), mesh_(walker.mesh()), medium_(medium), lights_(lights), surfaces_(std::move(surfaces)),
-      settings_(settings), transmittance_(walker, medium, settings.tolerance), bands_(medium.num_bands()) {
+PathTracer::PathTracer(const mesh::TetWalker& walker, const direct::MediumOptics& medium, const direct::SceneLights& lights,
+                       SurfaceProperties surfaces, PathTracerSettings settings)
+    : walker_(walker),
+      mesh_(walker.mesh()),
+      medium_(medium),
+      lights_(lights),
+      surfaces_(std::move(surfaces)),
+      settings_(settings),
+      transmittance_(walker, medium, settings.tolerance),
+      bands_(medium.num_bands()) {
   require(bands_ > 0 && bands_ <= optics::kMaxBands, "PathTracer: band count out of range");
   require(surfaces_.num_bands == bands_, "PathTracer: surfaces and medium have different band counts");
   require(medium.is_vacuum() || medium.num_tets() == mesh_.num_tets(), "PathTracer: medium does not match the mesh");
@@ -234,8 +240,8 @@ void PathTracer::trace(State& st, Vertex v, glm::dvec3 d, Rng& rng, BandSpectrum
         ++stats.capped;
         return;
       }
-      v = Vertex{Vertex::Kind::Surface, x, fl.tet, fl.face, patch,
-                 -mesh_.boundary_face_normal(std::size_t(fl.face)), glm::dvec3(0)};
+      v = Vertex{Vertex::Kind::Surface, x, fl.tet, fl.face, patch, -mesh_.boundary_face_normal(std::size_t(fl.face)),
+                 glm::dvec3(0)};
     }
     ++stats.vertices;
 
@@ -244,8 +250,8 @@ void PathTracer::trace(State& st, Vertex v, glm::dvec3 d, Rng& rng, BandSpectrum
     double best = 0;
     for (int b = 0; b < bands_; ++b) {
       const double a = v.kind == Vertex::Kind::Medium
-                           ? medium_.sigma_s(v.tet, b)
-                           : surfaces_.reflectance[std::size_t(v.patch) * std::size_t(bands_) + std::size_t(b)];
+          ? medium_.sigma_s(v.tet, b)
+          : surfaces_.reflectance[std::size_t(v.patch) * std::size_t(bands_) + std::size_t(b)];
       best = std::max(best, st.beta[b] * a / ru_mean);
     }
     if (!(best > 0)) return;
@@ -330,9 +336,9 @@ BandSpectrum PathTracer::sample_fluence(const direct::ScenePoint& x, std::uint64
 BandSpectrum PathTracer::sample_irradiance(const direct::ScenePoint& x, const glm::dvec3& normal, std::uint64_t seed,
                                            PathStats& stats) const {
   const direct::ScenePoint p = located(x);
-  return sample_from(Vertex{Vertex::Kind::Irradiance, p.position, p.tet, p.boundary_face, -1, glm::normalize(normal),
-                            glm::dvec3(0)},
-                     seed, stats);
+  return sample_from(
+      Vertex{Vertex::Kind::Irradiance, p.position, p.tet, p.boundary_face, -1, glm::normalize(normal), glm::dvec3(0)}, seed,
+      stats);
 }
 
 BandSpectrum PathTracer::sample_patch_irradiance(std::int32_t patch, std::uint64_t seed, PathStats& stats) const {
@@ -346,7 +352,7 @@ BandSpectrum PathTracer::sample_patch_irradiance(std::int32_t patch, std::uint64
   const auto& fv = mesh_.boundary_faces[std::size_t(face)];
   const glm::dvec2 b = direct::square_to_triangle(rng.uniform2());
   const glm::dvec3 x = b.x * mesh_.points[std::size_t(fv[0])] + b.y * mesh_.points[std::size_t(fv[1])] +
-                       (1.0 - b.x - b.y) * mesh_.points[std::size_t(fv[2])];
+      (1.0 - b.x - b.y) * mesh_.points[std::size_t(fv[2])];
   const direct::ScenePoint p{x, mesh_.boundary_face_tet[std::size_t(face)], face};
   return sample_irradiance(p, -mesh_.boundary_face_normal(std::size_t(face)), seed, stats);
 }
@@ -359,7 +365,8 @@ BandSpectrum PathTracer::sample_tet_fluence(std::int32_t tet, std::uint64_t seed
   std::sort(u.begin(), u.end());
   const std::array<double, 4> w{u[0], u[1] - u[0], u[2] - u[1], 1.0 - u[2]};
   glm::dvec3 x(0);
-  for (int k = 0; k < 4; ++k) x += w[std::size_t(k)] * mesh_.points[std::size_t(mesh_.tets[std::size_t(tet)][std::size_t(k)])];
+  for (int k = 0; k < 4; ++k)
+    x += w[std::size_t(k)] * mesh_.points[std::size_t(mesh_.tets[std::size_t(tet)][std::size_t(k)])];
   return sample_from(Vertex{Vertex::Kind::Fluence, x, tet, -1, -1, glm::dvec3(0), glm::dvec3(0)}, seed, stats);
 }
 

@@ -107,8 +107,8 @@ public:
   const mesh::TetWalker& walker() const { return walker_; }
 
   // One-sample estimators (seed: any value unique per sample). Add to stats.
-  BandSpectrum sample_radiance(const glm::dvec3& origin, const glm::dvec3& dir, std::int32_t start_tet,
-                               std::uint64_t seed, PathStats& stats) const;
+  BandSpectrum sample_radiance(const glm::dvec3& origin, const glm::dvec3& dir, std::int32_t start_tet, std::uint64_t seed,
+                               PathStats& stats) const;
   BandSpectrum sample_fluence(const direct::ScenePoint& x, std::uint64_t seed, PathStats& stats) const;
   BandSpectrum sample_irradiance(const direct::ScenePoint& x, const glm::dvec3& normal, std::uint64_t seed,
                                  PathStats& stats) const;
@@ -117,8 +117,8 @@ public:
 
   // N-sample estimates, OpenMP over blocks of samples. A point with tet = -1 and no boundary
   // face is located; a point outside the fluid is vst::Error(Internal) (callers check).
-  Estimate radiance(const glm::dvec3& origin, const glm::dvec3& dir, std::int32_t start_tet, int samples,
-                    std::uint64_t seed, PathStats* stats = nullptr) const;
+  Estimate radiance(const glm::dvec3& origin, const glm::dvec3& dir, std::int32_t start_tet, int samples, std::uint64_t seed,
+                    PathStats* stats = nullptr) const;
   Estimate fluence(const direct::ScenePoint& x, int samples, std::uint64_t seed, PathStats* stats = nullptr) const;
   Estimate irradiance(const direct::ScenePoint& x, const glm::dvec3& normal, int samples, std::uint64_t seed,
                       PathStats* stats = nullptr) const;
@@ -134,12 +134,10 @@ public:
 private:
   void trace(State& st, Vertex v, glm::dvec3 d, Rng& rng, BandSpectrum& L, PathStats& stats) const;
   // skip_points: point-like lights are left to ray_event (medium vertices).
-  void next_event(const Vertex& v, const State& st, bool skip_points, Rng& rng, BandSpectrum& L,
-                  PathStats& stats) const;
+  void next_event(const Vertex& v, const State& st, bool skip_points, Rng& rng, BandSpectrum& L, PathStats& stats) const;
   // In-scatter of point-like lights along the ray from o (walked segments up to t_end).
-  void ray_event(const State& st, const glm::dvec3& o, const glm::dvec3& d,
-                 const std::vector<direct::PathSegment>& segments, Rng& rng, BandSpectrum& L,
-                 PathStats& stats) const;
+  void ray_event(const State& st, const glm::dvec3& o, const glm::dvec3& d, const std::vector<direct::PathSegment>& segments,
+                 Rng& rng, BandSpectrum& L, PathStats& stats) const;
   // f_b(wi) and pdf_k(wi) of the vertex; false where both vanish.
   bool eval(const Vertex& v, const glm::dvec3& wi, double* f, double* pdf) const;
   glm::dvec3 sample_dir(const Vertex& v, int hero, Rng& rng) const;
@@ -161,11 +159,11 @@ private:
   struct AreaFrame {
     glm::dvec3 origin{0}, edge_u{0}, edge_v{0};
   };
-  std::vector<int> light_of_patch_;   // area light index per patch, or -1
-  std::vector<AreaFrame> frames_;     // per light (area lights: the rectangle, from sample_emission)
+  std::vector<int> light_of_patch_;                     // area light index per patch, or -1
+  std::vector<AreaFrame> frames_;                       // per light (area lights: the rectangle, from sample_emission)
   std::vector<std::vector<std::int32_t>> patch_faces_;  // boundary faces per patch
   std::vector<std::vector<double>> patch_cdf_;          // their cumulative areas (normalised)
-  bool ray_nee_ = false;  // the medium scatters and there are point-like lights
+  bool ray_nee_ = false;                                // the medium scatters and there are point-like lights
   std::optional<direct::PhaseAngleTable> phase_table_;  // band-mean phase in Kulla-Fajardo's angle
 };
 

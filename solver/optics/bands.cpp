@@ -168,9 +168,7 @@ double BandSet::luminance(std::span<const double> v) const {
 BandSpectrum BandSet::from_rgb(const Rgb& rgb) const {
   BandSpectrum out(size());
   switch (mode_) {
-    case Mode::Rgb:
-      out[0] = rgb.x, out[1] = rgb.y, out[2] = rgb.z;
-      break;
+    case Mode::Rgb: out[0] = rgb.x, out[1] = rgb.y, out[2] = rgb.z; break;
     case Mode::Grey: out[0] = rec709_luminance(rgb); break;
     case Mode::Spectral:
       for (int i = 0; i < size(); ++i) {
@@ -196,8 +194,7 @@ Rgb BandSet::to_rgb(std::span<const double> v) const {
     case Mode::Grey: return Rgb(v[0]);
     case Mode::Spectral: {
       Rgb rgb(0);
-      for (std::size_t i = 0; i < v.size(); ++i)
-        rgb += Rgb(downlift_[i][0], downlift_[i][1], downlift_[i][2]) * v[i];
+      for (std::size_t i = 0; i < v.size(); ++i) rgb += Rgb(downlift_[i][0], downlift_[i][1], downlift_[i][2]) * v[i];
       return rgb;
     }
   }

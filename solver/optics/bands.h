@@ -56,9 +56,9 @@ private:
 };
 
 struct Band {
-  std::string name;          // "R", "G", "B", "380-405nm", "grey"
-  double wavelength = 0;     // m, where wavelength-dependent optics (Mie, RDG, lambda^-a) are evaluated
-  double lo = 0, hi = 0;     // m, spectral extent (rgb and grey: the whole 380-780 nm / 0)
+  std::string name;             // "R", "G", "B", "380-405nm", "grey"
+  double wavelength = 0;        // m, where wavelength-dependent optics (Mie, RDG, lambda^-a) are evaluated
+  double lo = 0, hi = 0;        // m, spectral extent (rgb and grey: the whole 380-780 nm / 0)
   double luminance_weight = 0;  // w_i in Y = sum w_i v_i
 };
 
@@ -67,7 +67,7 @@ public:
   using Mode = vst::BandMode;  // the case's [solver] bands, one enum, no mapping
 
   static BandSet rgb();
-  static BandSet spectral(int n);   // 1 <= n <= kMaxBands
+  static BandSet spectral(int n);  // 1 <= n <= kMaxBands
   static BandSet grey();
   // From [solver] bands / spectral_bands; throws vst::Error(CaseFile) at settings.where.
   static BandSet from_settings(const SolverSettings& settings);

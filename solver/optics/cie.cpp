@@ -115,8 +115,8 @@ std::optional<double> CieObserver::dominant_wavelength(glm::dvec2 xy, glm::dvec2
     double den = cross(d, e);
     if (std::abs(den) < 1e-15) continue;
     glm::dvec2 w = p0 - white;
-    double t = cross(w, e) / den;   // along the ray
-    double s = cross(w, d) / den;   // along the segment
+    double t = cross(w, e) / den;  // along the ray
+    double s = cross(w, d) / den;  // along the segment
     if (t > 0 && s >= 0 && s <= 1 && (!best || t < best_t)) {
       best = lambda_[i] + s * (lambda_[i + 1] - lambda_[i]);
       best_t = t;
@@ -142,12 +142,8 @@ glm::dmat3 rec709_to_xyz() {
 
 glm::dmat3 xyz_to_rec709() { return glm::inverse(rec709_to_xyz()); }
 
-double srgb_to_linear(double c) {
-  return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
-}
+double srgb_to_linear(double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); }
 
-double linear_to_srgb(double c) {
-  return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
-}
+double linear_to_srgb(double c) { return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055; }
 
 }  // namespace vst::optics

@@ -34,8 +34,8 @@ public:
   // naming file and line on malformed rows, unequal spacing or a too-short table.
   static CieObserver from_file(const std::filesystem::path& file);
 
-  double min_wavelength() const;  // m
-  double max_wavelength() const;  // m
+  double min_wavelength() const;                // m
+  double max_wavelength() const;                // m
   glm::dvec3 xyz_bar(double wavelength) const;  // (xbar, ybar, zbar) at lambda [m]
   double V(double wavelength) const { return xyz_bar(wavelength).y; }
   // Integral of (xbar, ybar, zbar) d lambda over [lo, hi] (m; result in m).
@@ -63,9 +63,7 @@ glm::dmat3 xyz_to_rec709();
 // ITU-R BT.709 luminance weights used for every photometric RGB quantity in VST:
 // Y = 0.2126 R + 0.7152 G + 0.0722 B (cd/m^2 when R, G, B are band luminances).
 inline constexpr double kLumaR = 0.2126, kLumaG = 0.7152, kLumaB = 0.0722;
-inline double rec709_luminance(const glm::dvec3& rgb) {
-  return kLumaR * rgb.x + kLumaG * rgb.y + kLumaB * rgb.z;
-}
+inline double rec709_luminance(const glm::dvec3& rgb) { return kLumaR * rgb.x + kLumaG * rgb.y + kLumaB * rgb.z; }
 
 // sRGB transfer function (IEC 61966-2-1): encoded value in [0,1] <-> linear.
 double srgb_to_linear(double encoded);

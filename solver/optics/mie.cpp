@@ -61,7 +61,7 @@ MieSphere::MieSphere(Complex m, double x) : m_(m), x_(x) {
 
   a_.resize(static_cast<std::size_t>(N));
   b_.resize(static_cast<std::size_t>(N));
-  double psi_prev = std::sin(x);                    // psi_0
+  double psi_prev = std::sin(x);                            // psi_0
   double chi_prev2 = -std::sin(x), chi_prev = std::cos(x);  // chi_{-1}, chi_0
   const Complex I(0.0, 1.0);
   for (int n = 1; n <= N; ++n) {

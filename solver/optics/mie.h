@@ -34,8 +34,8 @@ using Complex = std::complex<double>;
 
 struct MieEfficiencies {
   double Q_ext = 0, Q_sca = 0, Q_abs = 0, Q_back = 0;
-  double g = 0;       // asymmetry parameter
-  int terms = 0;      // N_stop
+  double g = 0;   // asymmetry parameter
+  int terms = 0;  // N_stop
 };
 
 int mie_terms(double x);  // Wiscombe's N_stop

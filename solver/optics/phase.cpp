@@ -54,8 +54,7 @@ double HenyeyGreensteinPhase::legendre_moment(int l) const { return std::pow(g_,
 
 TabulatedPhase::TabulatedPhase(std::vector<double> mu, std::vector<double> p) : mu_(std::move(mu)), p_(std::move(p)) {
   require(mu_.size() >= 2 && mu_.size() == p_.size(), "TabulatedPhase: need >= 2 (mu, p) pairs");
-  require(std::abs(mu_.front() + 1.0) < 1e-12 && std::abs(mu_.back() - 1.0) < 1e-12,
-          "TabulatedPhase: mu must span [-1, 1]");
+  require(std::abs(mu_.front() + 1.0) < 1e-12 && std::abs(mu_.back() - 1.0) < 1e-12, "TabulatedPhase: mu must span [-1, 1]");
   mu_.front() = -1.0;
   mu_.back() = 1.0;
   for (std::size_t j = 0; j < p_.size(); ++j) {
@@ -82,18 +81,20 @@ TabulatedPhase::TabulatedPhase(std::vector<double> mu, std::vector<double> p) : 
 double TabulatedPhase::eval(double mu) const {
   mu = std::clamp(mu, -1.0, 1.0);
   auto it = std::upper_bound(mu_.begin(), mu_.end(), mu);
-  std::size_t j = std::min<std::size_t>(static_cast<std::size_t>(std::max<std::ptrdiff_t>(it - mu_.begin() - 1, 0)), mu_.size() - 2);
+  std::size_t j =
+      std::min<std::size_t>(static_cast<std::size_t>(std::max<std::ptrdiff_t>(it - mu_.begin() - 1, 0)), mu_.size() - 2);
   double t = (mu - mu_[j]) / (mu_[j + 1] - mu_[j]);
   return (1 - t) * p_[j] + t * p_[j + 1];
 }
 
 double TabulatedPhase::sample_mu(double u) const {
   auto it = std::upper_bound(cdf_.begin(), cdf_.end(), u);
-  std::size_t j = std::min<std::size_t>(static_cast<std::size_t>(std::max<std::ptrdiff_t>(it - cdf_.begin() - 1, 0)), mu_.size() - 2);
+  std::size_t j =
+      std::min<std::size_t>(static_cast<std::size_t>(std::max<std::ptrdiff_t>(it - cdf_.begin() - 1, 0)), mu_.size() - 2);
   // Within the piece, 2 pi ∫_0^s (p_j + (p_{j+1}-p_j) t/h) dt = r: solve the quadratic in s stably.
   double h = mu_[j + 1] - mu_[j];
   double a = kTwoPi * 0.5 * (p_[j + 1] - p_[j]) / h;  // coefficient of s^2
-  double b = kTwoPi * p_[j];                           // coefficient of s
+  double b = kTwoPi * p_[j];                          // coefficient of s
   double r = std::max(0.0, u - cdf_[j]);
   double s;
   if (std::abs(a) * h < 1e-12 * std::max(b, 1e-300)) {

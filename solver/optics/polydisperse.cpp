@@ -64,8 +64,7 @@ ParticleOptics lognormal_mie(Complex m, double wavelength, const LognormalSize& 
     c_sca += weights[i] * e.Q_sca * area;
     g_c_sca += weights[i] * e.g * e.Q_sca * area;
     // dC_sca/dOmega = (|S1|^2 + |S2|^2) / (2 k^2)  (B&H ch. 3, unpolarised incidence).
-    for (std::size_t j = 0; j < mu.size(); ++j)
-      intensity[j] += weights[i] * sphere.unpolarized_intensity(mu[j]) / (k * k);
+    for (std::size_t j = 0; j < mu.size(); ++j) intensity[j] += weights[i] * sphere.unpolarized_intensity(mu[j]) / (k * k);
   }
   const double d_g = size.median_diameter;
   const double mean_mass = particle_density * std::numbers::pi / 6.0 * d_g * d_g * d_g * std::exp(4.5 * ln_s * ln_s);

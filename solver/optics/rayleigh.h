@@ -25,8 +25,8 @@ struct BulkOptics {
 };
 
 std::complex<double> lorentz_lorenz(std::complex<double> m);  // m = n - i k
-double absorption_function(std::complex<double> m);            // E(m)
-double scattering_function(std::complex<double> m);            // F(m)
+double absorption_function(std::complex<double> m);           // E(m)
+double scattering_function(std::complex<double> m);           // F(m)
 
 struct RayleighEfficiencies {
   double Q_abs = 0, Q_sca = 0, Q_ext = 0;

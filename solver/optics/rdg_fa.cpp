@@ -22,8 +22,8 @@ double fractal_structure_factor(double q2_rg2, double d_f) {
 AggregateOptics rdg_fa(Complex m, double wavelength, const FractalAggregate& agg, double particle_density,
                        int phase_angles) {
   require(wavelength > 0 && particle_density > 0, "rdg_fa: lambda, rho > 0");
-  require(agg.primary_diameter > 0 && agg.primaries >= 1 && agg.fractal_dimension >= 1 &&
-              agg.fractal_dimension <= 3 && agg.fractal_prefactor > 0,
+  require(agg.primary_diameter > 0 && agg.primaries >= 1 && agg.fractal_dimension >= 1 && agg.fractal_dimension <= 3 &&
+              agg.fractal_prefactor > 0,
           "rdg_fa: d_p > 0, N >= 1, 1 <= D_f <= 3, k_f > 0");
   const double k = 2.0 * std::numbers::pi / wavelength;
   const double x_p = 0.5 * k * agg.primary_diameter;

@@ -39,8 +39,8 @@ struct FractalAggregate {
 
 struct AggregateOptics {
   BulkOptics bulk;
-  double radius_of_gyration = 0;     // m
-  double C_abs = 0, C_sca = 0;       // m^2 per aggregate
+  double radius_of_gyration = 0;  // m
+  double C_abs = 0, C_sca = 0;    // m^2 per aggregate
   std::optional<TabulatedPhase> phase;
 };
 

@@ -45,26 +45,29 @@ std::string optics_report(const MediumSettings& medium, const SolverSettings& so
   append(out, "bands: %s\n", band_set_description(bands).c_str());
   switch (o.model) {
     case SootOpticsSettings::Model::Fixed:
-      append(out, "model: fixed (FDS convention) K_ext = K_m rho_s, K_m = %.6g m^2/kg at 550 nm, "
-                  "wavelength exponent a = %.4g, albedo %.4g, Henyey-Greenstein g = %.4g\n",
+      append(out,
+             "model: fixed (FDS convention) K_ext = K_m rho_s, K_m = %.6g m^2/kg at 550 nm, "
+             "wavelength exponent a = %.4g, albedo %.4g, Henyey-Greenstein g = %.4g\n",
              medium.mass_extinction, o.wavelength_exponent, medium.albedo, medium.asymmetry);
       break;
     case SootOpticsSettings::Model::Mie:
-      append(out, "model: Mie, lognormal spheres: m = %.4g - %.4gi, count median diameter %.4g nm, "
-                  "geometric std %.4g, particle density %.6g kg/m^3\n",
+      append(out,
+             "model: Mie, lognormal spheres: m = %.4g - %.4gi, count median diameter %.4g nm, "
+             "geometric std %.4g, particle density %.6g kg/m^3\n",
              o.n, o.k, o.median_diameter * 1e9, o.geometric_std, o.particle_density);
       break;
     case SootOpticsSettings::Model::Rdg: {
       FractalAggregate agg{o.primary_diameter, o.primaries, o.fractal_dimension, o.fractal_prefactor};
-      append(out, "model: RDG-FA fractal aggregates: m = %.4g - %.4gi (E(m) = %.4f, F(m) = %.4f), primary diameter "
-                  "%.4g nm, N = %.6g, D_f = %.4g, k_f = %.4g, R_g = %.4g nm, particle density %.6g kg/m^3\n",
+      append(out,
+             "model: RDG-FA fractal aggregates: m = %.4g - %.4gi (E(m) = %.4f, F(m) = %.4f), primary diameter "
+             "%.4g nm, N = %.6g, D_f = %.4g, k_f = %.4g, R_g = %.4g nm, particle density %.6g kg/m^3\n",
              o.n, o.k, absorption_function(m), scattering_function(m), o.primary_diameter * 1e9, o.primaries,
              o.fractal_dimension, o.fractal_prefactor, fractal_radius_of_gyration(agg) * 1e9, o.particle_density);
       break;
     }
   }
-  append(out, "\n%-12s %10s %14s %14s %14s %8s %8s\n", "band", "lambda[nm]", "K_ext[m2/kg]", "K_abs[m2/kg]",
-         "K_sca[m2/kg]", "albedo", "g");
+  append(out, "\n%-12s %10s %14s %14s %14s %8s %8s\n", "band", "lambda[nm]", "K_ext[m2/kg]", "K_abs[m2/kg]", "K_sca[m2/kg]",
+         "albedo", "g");
   double weighted = 0;
   for (int i = 0; i < bands.size(); ++i) {
     const BulkOptics& b = optics.band(i).bulk;
@@ -77,17 +80,15 @@ std::string optics_report(const MediumSettings& medium, const SolverSettings& so
     weighted += bands[i].luminance_weight * b.mass_extinction;
   }
   append(out, "\n%s K_ext = %.1f m^2/kg; FDS default K_m = %.0f m^2/kg (ratio %.3f)\n",
-         bands.photometric() ? "luminance-weighted" : "grey", weighted, kFdsMassExtinction,
-         weighted / kFdsMassExtinction);
+         bands.photometric() ? "luminance-weighted" : "grey", weighted, kFdsMassExtinction, weighted / kFdsMassExtinction);
   if (medium.type == MediumSettings::Type::Homogeneous) {
     const bool density = medium.quantity == MediumSettings::Quantity::SootDensity;
-    if (density)
-      append(out, "\nhomogeneous medium: soot density %.6g kg/m^3\n", medium.value);
+    if (density) append(out, "\nhomogeneous medium: soot density %.6g kg/m^3\n", medium.value);
     else
       append(out, "\nhomogeneous medium: extinction %.6g 1/m -> soot density %.6g kg/m^3 (K / medium.mass_extinction)\n",
              medium.value, optics.soot_density(medium.value));
-    append(out, "%-12s %14s %14s %14s %18s %18s\n", "band", "kappa[1/m]", "sigma_s[1/m]", "K[1/m]",
-           "S_emitting[m]", "S_reflecting[m]");
+    append(out, "%-12s %14s %14s %14s %18s %18s\n", "band", "kappa[1/m]", "sigma_s[1/m]", "K[1/m]", "S_emitting[m]",
+           "S_reflecting[m]");
     for (int i = 0; i < bands.size(); ++i) {
       SootOptics::Coefficients c = optics.coefficients(medium.value, i);
       double k = c.extinction();

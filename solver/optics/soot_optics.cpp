@@ -48,14 +48,14 @@ BandOptics band_optics(const MediumSettings& medium, const Band& band, Complex m
   const SootOpticsSettings& o = medium.optics;
   switch (o.model) {
     case SootOpticsSettings::Model::Mie: {
-      ParticleOptics p = lognormal_mie(m, band.wavelength, {o.median_diameter, o.geometric_std}, o.particle_density,
-                                       phase_angles);
+      ParticleOptics p =
+          lognormal_mie(m, band.wavelength, {o.median_diameter, o.geometric_std}, o.particle_density, phase_angles);
       return {p.bulk, phase_or_isotropic(p.phase)};
     }
     case SootOpticsSettings::Model::Rdg: {
-      AggregateOptics a = rdg_fa(m, band.wavelength,
-                                 {o.primary_diameter, o.primaries, o.fractal_dimension, o.fractal_prefactor},
-                                 o.particle_density, phase_angles);
+      AggregateOptics a =
+          rdg_fa(m, band.wavelength, {o.primary_diameter, o.primaries, o.fractal_dimension, o.fractal_prefactor},
+                 o.particle_density, phase_angles);
       return {a.bulk, phase_or_isotropic(a.phase)};
     }
     case SootOpticsSettings::Model::Fixed: break;
@@ -91,8 +91,7 @@ std::string SootOptics::model_name() const {
 }
 
 double SootOptics::soot_density(double stored_value) const {
-  return medium_.quantity == MediumSettings::Quantity::SootDensity ? stored_value
-                                                                    : stored_value / medium_.mass_extinction;
+  return medium_.quantity == MediumSettings::Quantity::SootDensity ? stored_value : stored_value / medium_.mass_extinction;
 }
 
 SootOptics::Coefficients SootOptics::coefficients(double stored_value, int band) const {

@@ -30,8 +30,8 @@ namespace vst::optics {
 inline constexpr double kReferenceWavelength = 550e-9;  // m, where K_m of the fixed model holds
 
 struct BandOptics {
-  BulkOptics bulk;       // m^2/kg and -, at the band's representative wavelength
-  PhaseFunction phase;   // normalised, mean cosine = bulk.g
+  BulkOptics bulk;      // m^2/kg and -, at the band's representative wavelength
+  PhaseFunction phase;  // normalised, mean cosine = bulk.g
 };
 
 class SootOptics {

@@ -38,10 +38,33 @@ double blackbody_fraction(double lambda_T) {
   }
   // 1 - f = 15/pi^4 ∫_0^z t^3/(e^t - 1) dt; expand t/(e^t - 1) in Bernoulli numbers:
   // ∫_0^z t^3/(e^t-1) dt = sum_k B_k z^{k+3} / (k! (k+3)), converging for z < 2 pi.
-  static constexpr double bernoulli[] = {1.0, -0.5, 1.0 / 6, 0, -1.0 / 30, 0, 1.0 / 42, 0, -1.0 / 30, 0,
-                                         5.0 / 66, 0, -691.0 / 2730, 0, 7.0 / 6, 0, -3617.0 / 510, 0,
-                                         43867.0 / 798, 0, -174611.0 / 330, 0, 854513.0 / 138, 0,
-                                         -236364091.0 / 2730, 0, 8553103.0 / 6};
+  static constexpr double bernoulli[] = {1.0,
+                                         -0.5,
+                                         1.0 / 6,
+                                         0,
+                                         -1.0 / 30,
+                                         0,
+                                         1.0 / 42,
+                                         0,
+                                         -1.0 / 30,
+                                         0,
+                                         5.0 / 66,
+                                         0,
+                                         -691.0 / 2730,
+                                         0,
+                                         7.0 / 6,
+                                         0,
+                                         -3617.0 / 510,
+                                         0,
+                                         43867.0 / 798,
+                                         0,
+                                         -174611.0 / 330,
+                                         0,
+                                         854513.0 / 138,
+                                         0,
+                                         -236364091.0 / 2730,
+                                         0,
+                                         8553103.0 / 6};
   double sum = 0, zk = z * z * z, factorial = 1;
   for (int k = 0; k < static_cast<int>(std::size(bernoulli)); ++k) {
     if (k > 0) factorial *= k;
@@ -53,8 +76,7 @@ double blackbody_fraction(double lambda_T) {
 
 double band_blackbody_radiance(double lo, double hi, double temperature) {
   require(hi >= lo && lo >= 0, "band_blackbody_radiance: 0 <= lo <= hi");
-  return (blackbody_fraction(hi * temperature) - blackbody_fraction(lo * temperature)) *
-         blackbody_radiance(temperature);
+  return (blackbody_fraction(hi * temperature) - blackbody_fraction(lo * temperature)) * blackbody_radiance(temperature);
 }
 
 }  // namespace vst::optics

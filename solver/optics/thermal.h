@@ -18,9 +18,8 @@ namespace vst::optics {
 inline constexpr double kPlanck = 6.62607015e-34;
 inline constexpr double kBoltzmann = 1.380649e-23;
 inline constexpr double kSpeedOfLight = 299792458.0;
-inline constexpr double kStefanBoltzmann =
-    2.0 * std::numbers::pi * std::numbers::pi * std::numbers::pi * std::numbers::pi * std::numbers::pi *
-    kBoltzmann * kBoltzmann * kBoltzmann * kBoltzmann /
+inline constexpr double kStefanBoltzmann = 2.0 * std::numbers::pi * std::numbers::pi * std::numbers::pi * std::numbers::pi *
+    std::numbers::pi * kBoltzmann * kBoltzmann * kBoltzmann * kBoltzmann /
     (15.0 * kPlanck * kPlanck * kPlanck * kSpeedOfLight * kSpeedOfLight);
 inline constexpr double kSecondRadiation = kPlanck * kSpeedOfLight / kBoltzmann;  // m K
 
@@ -40,8 +39,6 @@ double band_blackbody_radiance(double lo, double hi, double temperature);
 inline double grey_surface_radiance(double emissivity, double temperature) {
   return emissivity * blackbody_radiance(temperature);
 }
-inline double grey_gas_emission(double kappa, double temperature) {
-  return kappa * blackbody_radiance(temperature);
-}
+inline double grey_gas_emission(double kappa, double temperature) { return kappa * blackbody_radiance(temperature); }
 
 }  // namespace vst::optics

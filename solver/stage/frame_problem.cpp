@@ -12,8 +12,7 @@ namespace vst::solver {
 namespace {
 
 // The surface table of frame_problem.h.
-void fill_surfaces(const Case& c, const mesh::MeshFile& file, const optics::BandSet& bands,
-                   transport::TransportProblem& p) {
+void fill_surfaces(const Case& c, const mesh::MeshFile& file, const optics::BandSet& bands, transport::TransportProblem& p) {
   const mesh::TetMesh& mesh = file.mesh;
   const int nb = bands.size();
   const bool grey = bands.mode() == optics::BandSet::Mode::Grey;
@@ -52,7 +51,7 @@ void fill_surfaces(const Case& c, const mesh::MeshFile& file, const optics::Band
     // An emitting [[surface]] region that holds patches is an area light of the direct engine
     // (scene_lights.cpp): its light is direct, not a source of the collided field.
     const bool is_area_light = mp.region >= 0 && std::size_t(mp.region) < c.surfaces.size() &&
-                               c.surfaces[std::size_t(mp.region)].material == mat.name;
+        c.surfaces[std::size_t(mp.region)].material == mat.name;
     if (mat.luminance > 0 && !is_area_light) {
       const lights::SurfaceEmission plain(mat.luminance, mat.color, nullptr, bands);
       const optics::BandSpectrum L = plain.radiance(glm::dvec2(0.5));

@@ -124,7 +124,7 @@ void write_h5(const std::string& tmp, const std::string& display, const Solution
 
 std::string data_item(const std::string& file, const std::string& dataset, const std::string& dims) {
   return "<DataItem Dimensions=\"" + dims + "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" + file + ":" +
-         dataset + "</DataItem>";
+      dataset + "</DataItem>";
 }
 
 std::string xdmf_text(const SolutionFile& s, const mesh::MeshFile& m) {
@@ -143,7 +143,8 @@ std::string xdmf_text(const SolutionFile& s, const mesh::MeshFile& m) {
       << "\" NumberType=\"Int\" Precision=\"4\" Format=\"HDF\">mesh.h5:" << cells << "</DataItem>\n"
       << in << "</Topology>\n"
       << in << "<Geometry GeometryType=\"XYZ\">\n"
-      << in << "  <DataItem Dimensions=\"" << N << " 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">mesh.h5:/points</DataItem>\n"
+      << in << "  <DataItem Dimensions=\"" << N
+      << " 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">mesh.h5:/points</DataItem>\n"
       << in << "</Geometry>\n";
   };
   // Same structure as mesh.xdmf (mesh_file_layout.cpp): ParaView shows the boundary only when
@@ -227,7 +228,8 @@ SolutionFile read_solution_file(const fs::path& h5_path) {
     if (nb < 1 || order < 0 || order > 16 || P < 0 || M < 0) r.fail("bands, sh_order or sizes out of range");
     const std::vector<double> times = r.read_reals("/times", {-1});
     const long long K = (order + 1) * (order + 1);
-    s.solution = Solution(int(nb), std::size_t(P), std::size_t(M), int(order), times, r.read_string_attribute("/", "method"));
+    s.solution =
+        Solution(int(nb), std::size_t(P), std::size_t(M), int(order), times, r.read_string_attribute("/", "method"));
     s.mesh_fingerprint = r.read_string_attribute("/", "mesh_fingerprint");
     for (std::size_t f = 0; f < times.size(); ++f) {
       const std::string g = frame_group(f);
@@ -249,11 +251,10 @@ SolutionFile read_solution_file(const fs::path& h5_path) {
     }
     try {
       s.solution.validate();
-    } catch (const Error& e) {
-      r.fail(e.message());
-    }
+    } catch (const Error& e) { r.fail(e.message()); }
     if (r.has_link("/provenance"))
-      for (const std::string& a : r.attribute_names("/provenance")) s.provenance[a] = r.read_string_attribute("/provenance", a);
+      for (const std::string& a : r.attribute_names("/provenance"))
+        s.provenance[a] = r.read_string_attribute("/provenance", a);
     return s;
   } catch (const std::bad_alloc&) {
     throw Error(ErrorCategory::InputFile, "solution file is too large to read into memory", {h5_path.string()});

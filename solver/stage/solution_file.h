@@ -40,11 +40,11 @@ namespace vst::solver {
 struct FrameReport {
   int iterations = 0;
   double residual = 0;
-  bool converged = true;             // unconverged.empty()
+  bool converged = true;                 // unconverged.empty()
   std::vector<std::string> unconverged;  // per band short of tolerance or balance (solve_stage.h)
-  double energy_rel_error = 0;       // collided field balance (transport/problem.h)
-  double balance_limit = 0;          // what the solver holds the balance to (0: no claim)
-  double direct_rel_error = 0;       // direct: |Phi_lights - absorbed/extinguished| / Phi_lights
+  double energy_rel_error = 0;           // collided field balance (transport/problem.h)
+  double balance_limit = 0;              // what the solver holds the balance to (0: no claim)
+  double direct_rel_error = 0;           // direct: |Phi_lights - absorbed/extinguished| / Phi_lights
   double seconds_direct = 0, seconds_solve = 0;
   std::vector<double> source, absorbed_walls, absorbed_gas, escaped;  // per band
   std::vector<std::string> left_out;

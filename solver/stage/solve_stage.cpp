@@ -43,8 +43,9 @@ transport::TransportResult solve_collided(const Case& c, const transport::Transp
 // NaN, Inf or negative values where they first appear (DESIGN: never propagate into images).
 void check_frame(const FrameSolution& f, int bands, int sh_k, double time) {
   auto fail = [&](const std::string& what, std::size_t i) {
-    throw Error(ErrorCategory::Numerical, what + " " + std::to_string(i) + " of frame t = " + std::to_string(time) +
-                                              " s is negative or not finite: the solver broke down");
+    throw Error(ErrorCategory::Numerical,
+                what + " " + std::to_string(i) + " of frame t = " + std::to_string(time) +
+                    " s is negative or not finite: the solver broke down");
   };
   const std::size_t nb = std::size_t(bands);
   for (std::size_t i = 0; i < f.patch_radiance.size(); ++i)
@@ -74,8 +75,8 @@ std::vector<std::string> convergence_shortfalls(const transport::TransportResult
   auto band_name = [&](std::size_t b) { return b < std::size_t(bands.size()) ? bands[int(b)].name : std::to_string(b); };
   for (std::size_t b = 0; b < r.bands.size(); ++b)
     if (!r.bands[b].converged) {
-      std::snprintf(buf, sizeof buf, "band %s: residual %.2e after %d iterations, tolerance %.1e",
-                    band_name(b).c_str(), r.bands[b].residual, r.bands[b].iterations, r.tolerance);
+      std::snprintf(buf, sizeof buf, "band %s: residual %.2e after %d iterations, tolerance %.1e", band_name(b).c_str(),
+                    r.bands[b].residual, r.bands[b].iterations, r.tolerance);
       out.push_back(buf);
     }
   if (r.bands.empty() && !r.converged) {
@@ -136,11 +137,15 @@ SolutionFile solve_frames(const Case& c, const mesh::MeshFile& file, ProgressSin
                 std::string("solver method '") + to_string(c.solver.method) + "' is not available in this VST build",
                 c.solver.where);
   if (c.solver.method == SolverMethod::None)
-    throw Error(ErrorCategory::Usage, "[solver] method = \"none\": there is nothing to solve (`vst project` draws "
-                                      "direct light only)", c.solver.where);
+    throw Error(ErrorCategory::Usage,
+                "[solver] method = \"none\": there is nothing to solve (`vst project` draws "
+                "direct light only)",
+                c.solver.where);
   if (c.solver.method == SolverMethod::MonteCarlo)
-    throw Error(ErrorCategory::Usage, "[solver] method = \"montecarlo\" stores no solution: `vst project` renders the "
-                                      "path-traced reference images", c.solver.where);
+    throw Error(ErrorCategory::Usage,
+                "[solver] method = \"montecarlo\" stores no solution: `vst project` renders the "
+                "path-traced reference images",
+                c.solver.where);
   std::vector<std::size_t> frames;
   const std::size_t nf = std::max<std::size_t>(1, file.medium_times.size());
   for (std::size_t f = 0; f < nf; ++f) frames.push_back(f);
@@ -178,13 +183,13 @@ SolutionFile solve_frames(const Case& c, const mesh::MeshFile& file, ProgressSin
     r.frame.time = fp.problem.time;
     rep.direct_rel_error = add_direct(fp, r.frame);
     check_frame(r.frame, fp.problem.num_bands, (r.sh_order + 1) * (r.sh_order + 1), fp.problem.time);
-    spdlog::info("solve {} frame t = {:g} s: {} iterations, residual {:.2e}{}, energy balance {:.2e} (collided), "
-                 "{:.2e} (direct); direct {:.2f} s, solve {:.2f} s",
-                 to_string(c.solver.method), fp.problem.time, r.iterations, r.residual, rep.converged ? "" : " NOT CONVERGED",
-                 rep.energy_rel_error, rep.direct_rel_error, rep.seconds_direct, rep.seconds_solve);
+    spdlog::info(
+        "solve {} frame t = {:g} s: {} iterations, residual {:.2e}{}, energy balance {:.2e} (collided), "
+        "{:.2e} (direct); direct {:.2f} s, solve {:.2f} s",
+        to_string(c.solver.method), fp.problem.time, r.iterations, r.residual, rep.converged ? "" : " NOT CONVERGED",
+        rep.energy_rel_error, rep.direct_rel_error, rep.seconds_direct, rep.seconds_solve);
     for (const std::string& s : rep.unconverged)
-      spdlog::warn("solve {} frame {} (t = {:g} s) did not converge: {}", to_string(c.solver.method), f,
-                   fp.problem.time, s);
+      spdlog::warn("solve {} frame {} (t = {:g} s) did not converge: {}", to_string(c.solver.method), f, fp.problem.time, s);
     if (out.band_names.empty())
       for (int b = 0; b < fp.bands.size(); ++b) out.band_names.push_back(fp.bands[b].name);
     sh_order = r.sh_order;

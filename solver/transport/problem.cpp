@@ -31,8 +31,7 @@ void TransportProblem::validate() const {
   }
   if (has_tet_direct()) {
     require(tet_direct.source.bands == num_bands && tet_direct.source.size() == num_tets() &&
-                tet_direct.fluence.size() == num_tets() &&
-                tet_direct.flux.size() == num_tets() * std::size_t(num_bands) * 3,
+                tet_direct.fluence.size() == num_tets() && tet_direct.flux.size() == num_tets() * std::size_t(num_bands) * 3,
             "TransportProblem: first-collision source of another mesh or band set");
     require(finite_non_negative(tet_direct.source.values) && finite_non_negative(tet_direct.fluence.values),
             "TransportProblem: negative first-collision source");
@@ -66,10 +65,8 @@ BandSums band_sums(const TransportProblem& p, const solver::FrameSolution& f, in
     if (p.has_patch_direct()) src += rho * p.patch_direct.irradiance(i, b) * A;
     e.source += src;
     const double Ec = f.patch_irradiance[k];
-    if (p.open[i])
-      e.escaped += Ec * A;
-    else
-      e.absorbed_walls += (1.0 - rho) * Ec * A;
+    if (p.open[i]) e.escaped += Ec * A;
+    else e.absorbed_walls += (1.0 - rho) * Ec * A;
   }
   if (!p.medium->is_vacuum()) {
     for (std::size_t t = 0; t < nt; ++t) {

@@ -63,16 +63,16 @@
 namespace vst::transport {
 
 struct TransportProblem {
-  const mesh::TetMesh* mesh = nullptr;         // required
-  const mesh::TetWalker* walker = nullptr;     // required (over *mesh)
-  const direct::MediumOptics* medium = nullptr;// required (vacuum allowed)
+  const mesh::TetMesh* mesh = nullptr;           // required
+  const mesh::TetWalker* walker = nullptr;       // required (over *mesh)
+  const direct::MediumOptics* medium = nullptr;  // required (vacuum allowed)
   int num_bands = 0;
-  std::vector<double> reflectance;             // [patch * bands + b]
-  std::vector<double> exitance;                // [patch * bands + b]
-  std::vector<std::uint8_t> open;              // [patch]
-  direct::PatchDirect patch_direct;            // irradiance.bands == 0: no direct light
-  direct::TetDirect tet_direct;                // source.bands == 0: no first-collision source
-  double time = 0;                             // s, the frame
+  std::vector<double> reflectance;   // [patch * bands + b]
+  std::vector<double> exitance;      // [patch * bands + b]
+  std::vector<std::uint8_t> open;    // [patch]
+  direct::PatchDirect patch_direct;  // irradiance.bands == 0: no direct light
+  direct::TetDirect tet_direct;      // source.bands == 0: no first-collision source
+  double time = 0;                   // s, the frame
 
   std::size_t num_patches() const { return mesh->patches.size(); }
   std::size_t num_tets() const { return mesh->num_tets(); }
@@ -86,7 +86,7 @@ struct TransportProblem {
 struct EnergyBalance {
   std::vector<double> source, absorbed_walls, absorbed_gas, escaped;
   std::vector<double> rel_errors;  // per band, |source - (walls + gas + escaped)| / source
-  double rel_error = 0;  // max over bands of rel_errors
+  double rel_error = 0;            // max over bands of rel_errors
 };
 
 // Where one band's iterative solve stopped.
@@ -102,11 +102,11 @@ struct TransportResult {
   solver::FrameSolution frame;  // collided parts, layouts above (tet_source with sh_order)
   int sh_order = 0;
   int iterations = 0;
-  double residual = 0;          // final relative residual of the linear solve (worst band)
-  bool converged = false;       // every band's residual within tolerance
+  double residual = 0;                 // final relative residual of the linear solve (worst band)
+  bool converged = false;              // every band's residual within tolerance
   std::vector<BandConvergence> bands;  // per band (empty: the solver does not report bands)
-  double tolerance = 0;         // the residual tolerance the solve was asked for
-  double balance_limit = 0;     // relative balance error per band the solver holds (0: no claim)
+  double tolerance = 0;                // the residual tolerance the solve was asked for
+  double balance_limit = 0;            // relative balance error per band the solver holds (0: no claim)
   EnergyBalance balance;
   std::vector<std::string> left_out;                    // what this scene did not need, and why
   std::vector<std::pair<std::string, double>> metrics;  // name -> value (counts, seconds, sizes)

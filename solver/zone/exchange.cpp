@@ -107,7 +107,7 @@ public:
       const auto& f = m_.boundary_faces[std::size_t(b)];
       const glm::dvec2 bc = direct::square_to_triangle({u[0], u[1]});
       ray.origin = bc.x * m_.points[std::size_t(f[0])] + bc.y * m_.points[std::size_t(f[1])] +
-                   (1.0 - bc.x - bc.y) * m_.points[std::size_t(f[2])];
+          (1.0 - bc.x - bc.y) * m_.points[std::size_t(f[2])];
       ray.dir = cosine_direction(-m_.boundary_face_normal(std::size_t(b)), u[2], u[3]);
       ray.face = b;
       ray.tet = -1;
@@ -151,8 +151,7 @@ public:
         ? p_.walker->walk_from_boundary(ray.face, ray.origin, ray.dir, std::numeric_limits<double>::infinity(), visit)
         : p_.walker->walk(ray.origin, ray.dir, std::numeric_limits<double>::infinity(), ray.tet, visit);
     if (cut) return -2;  // fully extinguished in the medium: nothing reaches a wall
-    if (res.end == mesh::WalkEnd::Boundary && res.exit_face >= 0)
-      return m_.boundary_face_patch[std::size_t(res.exit_face)];
+    if (res.end == mesh::WalkEnd::Boundary && res.exit_face >= 0) return m_.boundary_face_patch[std::size_t(res.exit_face)];
     return -1;
   }
 
@@ -176,13 +175,23 @@ private:
   }
   // Uniform point in a tet from three uniforms (Rocchini & Cignoni 2000, folding the cube).
   glm::dvec3 point_in_tet(std::int32_t t, double s, double q, double u) const {
-    if (s + q > 1) { s = 1 - s; q = 1 - q; }
-    if (q + u > 1) { const double tmp = u; u = 1 - s - q; q = 1 - tmp; }
-    else if (s + q + u > 1) { const double tmp = u; u = s + q + u - 1; s = 1 - q - tmp; }
+    if (s + q > 1) {
+      s = 1 - s;
+      q = 1 - q;
+    }
+    if (q + u > 1) {
+      const double tmp = u;
+      u = 1 - s - q;
+      q = 1 - tmp;
+    } else if (s + q + u > 1) {
+      const double tmp = u;
+      u = s + q + u - 1;
+      s = 1 - q - tmp;
+    }
     const auto& v = m_.tets[std::size_t(t)];
     const glm::dvec3 a = m_.points[std::size_t(v[0])];
     return a + s * (m_.points[std::size_t(v[1])] - a) + q * (m_.points[std::size_t(v[2])] - a) +
-           u * (m_.points[std::size_t(v[3])] - a);
+        u * (m_.points[std::size_t(v[3])] - a);
   }
 
   const transport::TransportProblem& p_;
@@ -196,9 +205,8 @@ private:
 
 }  // namespace
 
-ExchangeAreas direct_exchange_areas(const transport::TransportProblem& p, const GasZones& zones,
-                                    const PatchFaces& faces, const ExtinctionClasses& classes,
-                                    const RaySettings& rs, ProgressSink* progress) {
+ExchangeAreas direct_exchange_areas(const transport::TransportProblem& p, const GasZones& zones, const PatchFaces& faces,
+                                    const ExtinctionClasses& classes, const RaySettings& rs, ProgressSink* progress) {
   ExchangeAreas ex;
   ex.num_patches = p.num_patches();
   ex.num_gas = zones.size();
@@ -228,33 +236,35 @@ ExchangeAreas direct_exchange_areas(const transport::TransportProblem& p, const 
                        std::vector<double>(nc)};
       },
       [&](Scratch& scratch, std::int64_t zi) {
-      std::vector<double>& row = scratch.row;
-      std::vector<double>& w = scratch.w;
-      std::vector<double>& T = scratch.T;
-      std::vector<double>& To = scratch.To;
-      const std::size_t z = std::size_t(zi);
-      std::fill(row.begin(), row.end(), 0.0);
-      std::uint64_t lost_here = 0;
-      RayStart ray;
-      for (int r = 0; r < rs.rays_per_zone; ++r) {
-        shooter.start(z, r, ray, w.data());
-        const std::int32_t hit = shooter.walk(ray, T.data(), To.data(), [&](std::int32_t t, double, const double* Ti, const double* Tn) {
-          const std::int32_t g = zones.zone_of_tet[std::size_t(t)];
-          if (g < 0) return;
-          for (int c = 0; c < C; ++c) row[std::size_t(c) * N + np + std::size_t(g)] += w[std::size_t(c)] * (Ti[c] - Tn[c]);
-        });
-        if (hit >= 0)
-          for (int c = 0; c < C; ++c) row[std::size_t(c) * N + std::size_t(hit)] += w[std::size_t(c)] * T[std::size_t(c)];
-        else if (hit == -1)
-          ++lost_here;
-      }
-      for (int c = 0; c < C; ++c)
-        for (std::size_t j = 0; j < N; ++j) ex.S[std::size_t(c)](Eigen::Index(z), Eigen::Index(j)) = row[std::size_t(c) * N + j];
-      lost += lost_here;
-      const std::size_t d = ++done;
+        std::vector<double>& row = scratch.row;
+        std::vector<double>& w = scratch.w;
+        std::vector<double>& T = scratch.T;
+        std::vector<double>& To = scratch.To;
+        const std::size_t z = std::size_t(zi);
+        std::fill(row.begin(), row.end(), 0.0);
+        std::uint64_t lost_here = 0;
+        RayStart ray;
+        for (int r = 0; r < rs.rays_per_zone; ++r) {
+          shooter.start(z, r, ray, w.data());
+          const std::int32_t hit =
+              shooter.walk(ray, T.data(), To.data(), [&](std::int32_t t, double, const double* Ti, const double* Tn) {
+                const std::int32_t g = zones.zone_of_tet[std::size_t(t)];
+                if (g < 0) return;
+                for (int c = 0; c < C; ++c)
+                  row[std::size_t(c) * N + np + std::size_t(g)] += w[std::size_t(c)] * (Ti[c] - Tn[c]);
+              });
+          if (hit >= 0)
+            for (int c = 0; c < C; ++c) row[std::size_t(c) * N + std::size_t(hit)] += w[std::size_t(c)] * T[std::size_t(c)];
+          else if (hit == -1) ++lost_here;
+        }
+        for (int c = 0; c < C; ++c)
+          for (std::size_t j = 0; j < N; ++j)
+            ex.S[std::size_t(c)](Eigen::Index(z), Eigen::Index(j)) = row[std::size_t(c) * N + j];
+        lost += lost_here;
+        const std::size_t d = ++done;
 #pragma omp critical(vst_zone_progress)
-      step.advance(d);
-    });
+        step.advance(d);
+      });
   ex.rays = std::uint64_t(N) * std::uint64_t(rs.rays_per_zone);
   ex.lost = lost;
   return ex;
@@ -277,7 +287,8 @@ TetGather gather_tets(const transport::TransportProblem& p, const GasZones& zone
   parallel_for(0, std::int64_t(K), Schedule::dynamic(1), [&](std::int64_t ki) {
     std::vector<double>& a = acc[std::size_t(ki)];
     a.assign(per_chunk, 0.0);
-    std::vector<double> w(static_cast<std::size_t>(C)), T(static_cast<std::size_t>(C)), To(static_cast<std::size_t>(C)), wb(static_cast<std::size_t>(nb));
+    std::vector<double> w(static_cast<std::size_t>(C)), T(static_cast<std::size_t>(C)), To(static_cast<std::size_t>(C)),
+        wb(static_cast<std::size_t>(nb));
     RayStart ray;
     const std::size_t z0 = N * std::size_t(ki) / K, z1 = N * std::size_t(ki + 1) / K;
     for (std::size_t z = z0; z < z1; ++z) {
@@ -287,7 +298,8 @@ TetGather gather_tets(const transport::TransportProblem& p, const GasZones& zone
       for (int r = 0; r < rs.rays_per_zone; ++r) {
         shooter.start(z, r, ray, w.data());
         for (int b = 0; b < nb; ++b)
-          wb[std::size_t(b)] = w[std::size_t(classes.class_of_band[std::size_t(b)])] * x[z * std::size_t(nb) + std::size_t(b)];
+          wb[std::size_t(b)] =
+              w[std::size_t(classes.class_of_band[std::size_t(b)])] * x[z * std::size_t(nb) + std::size_t(b)];
         shooter.walk(ray, T.data(), To.data(), [&](std::int32_t t, double l, const double* Ti, const double*) {
           for (int b = 0; b < nb; ++b) {
             const int c = classes.class_of_band[std::size_t(b)];

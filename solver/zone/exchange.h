@@ -62,9 +62,9 @@ struct RaySettings {
   std::uint64_t seed = 1;
 };
 
-ExchangeAreas direct_exchange_areas(const transport::TransportProblem& p, const GasZones& zones,
-                                    const PatchFaces& faces, const ExtinctionClasses& classes,
-                                    const RaySettings& rs, ProgressSink* progress = nullptr);
+ExchangeAreas direct_exchange_areas(const transport::TransportProblem& p, const GasZones& zones, const PatchFaces& faces,
+                                    const ExtinctionClasses& classes, const RaySettings& rs,
+                                    ProgressSink* progress = nullptr);
 
 // The final gather: the same rays (same seeds), each carrying its zone's leaving flux x[z, b]
 // (W/m^2: J of a patch, the gas radiosity J_g of a gas zone) times its share w, tally per tet

@@ -19,10 +19,8 @@ Eigen::VectorXd solve_radiosity(const Eigen::MatrixXd& S, const Eigen::VectorXd&
   Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
   std::vector<Eigen::Index> unknown, known;
   for (Eigen::Index i = 0; i < n; ++i) {
-    if (!st.skip_known || r(i) > 0)
-      unknown.push_back(i);
-    else
-      known.push_back(i);
+    if (!st.skip_known || r(i) > 0) unknown.push_back(i);
+    else known.push_back(i);
   }
   for (Eigen::Index i : known) x(i) = s(i) / D(i);
 
@@ -60,8 +58,8 @@ Eigen::VectorXd solve_radiosity(const Eigen::MatrixXd& S, const Eigen::VectorXd&
   for (Eigen::Index a = 0; a < m; ++a)
     if (!std::isfinite(y(a))) {
       const std::size_t i = std::size_t(unknown[std::size_t(a)]);
-      const std::string zone = i < st.num_patches ? "patch " + std::to_string(i)
-                                                  : "gas zone " + std::to_string(i - st.num_patches);
+      const std::string zone =
+          i < st.num_patches ? "patch " + std::to_string(i) : "gas zone " + std::to_string(i - st.num_patches);
       throw Error(ErrorCategory::Numerical,
                   "zone radiosity solve: non-finite radiosity of " + zone + " (overflow or a singular system)");
     }

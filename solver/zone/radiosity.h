@@ -29,9 +29,9 @@
 namespace vst::zone {
 
 struct LinearSolveReport {
-  int unknowns = 0;      // rows in the solved system
-  int iterations = 0;    // 1 for a direct solve
-  double residual = 0;   // ||A x - b|| / ||b|| of the scaled system (0 if b = 0)
+  int unknowns = 0;     // rows in the solved system
+  int iterations = 0;   // 1 for a direct solve
+  double residual = 0;  // ||A x - b|| / ||b|| of the scaled system (0 if b = 0)
   bool converged = true;
   bool dense = true;
 };

@@ -33,9 +33,9 @@ double seconds_since(Clock::time_point t0) { return std::chrono::duration<double
 // Finite and non-negative, or vst::Error(Numerical) naming the item.
 void check_value(double v, const char* what, const char* item, std::size_t index, int band) {
   if (std::isfinite(v) && v >= 0) return;
-  throw Error(ErrorCategory::Numerical, std::string("zone method: ") + what + " of " + item + " " +
-                                            std::to_string(index) + " (band " + std::to_string(band) + ") is " +
-                                            std::to_string(v));
+  throw Error(ErrorCategory::Numerical,
+              std::string("zone method: ") + what + " of " + item + " " + std::to_string(index) + " (band " +
+                  std::to_string(band) + ") is " + std::to_string(v));
 }
 
 // ---- the driver's phases, in the order solve_zone runs them --------------------------------
@@ -60,10 +60,10 @@ transport::TransportResult empty_result(const transport::TransportProblem& p) {
 struct Zones {
   GasZones gas;
   PatchFaces faces;
-  ExtinctionClasses classes;  // bands with equal extinction share one set of exchange areas
+  ExtinctionClasses classes;          // bands with equal extinction share one set of exchange areas
   std::size_t np = 0, ng = 0, N = 0;  // patches, gas zones, all zones
   bool any_reflect = false, any_scatter = false;
-  double total_source = 0;    // band-summed collided-light source; 0: the field is zero
+  double total_source = 0;  // band-summed collided-light source; 0: the field is zero
 };
 
 // Phase 1, build zones: surface zones are the patches, gas zones clusters of tets; then which
@@ -124,9 +124,8 @@ void check_memory(const ZoneSettings& st, const Zones& z) {
   const double bytes = 8.0 * double(z.N) * double(z.N) * (double(z.classes.size()) + 4.0);
   if (bytes > st.max_memory)
     throw Error(ErrorCategory::CaseFile,
-                "zone method: " + std::to_string(z.np) + " patches and " + std::to_string(z.ng) +
-                    " gas zones need about " + std::to_string(bytes / 1e9) +
-                    " GB of dense exchange areas; raise solver.zone_size or mesh.patch_size",
+                "zone method: " + std::to_string(z.np) + " patches and " + std::to_string(z.ng) + " gas zones need about " +
+                    std::to_string(bytes / 1e9) + " GB of dense exchange areas; raise solver.zone_size or mesh.patch_size",
                 SourceLocation({}, 0, 0, "solver.zone_size"));
 }
 
@@ -288,7 +287,8 @@ void store_sources(const transport::TransportProblem& p, transport::TransportRes
       const std::size_t k = t * NB + std::size_t(b);
       check_value(G[k], "collided fluence G_c", "tet", t, b);
       const std::int32_t ti = std::int32_t(t);
-      res.frame.tet_source[k] = sqrt4pi * (p.medium->sigma_s(ti, b) * G[k] / (4.0 * std::numbers::pi) + p.medium->emission(ti, b));
+      res.frame.tet_source[k] =
+          sqrt4pi * (p.medium->sigma_s(ti, b) * G[k] / (4.0 * std::numbers::pi) + p.medium->emission(ti, b));
       for (int a = 0; a < 3; ++a)
         if (!std::isfinite(q[k * 3 + std::size_t(a)]))
           throw Error(ErrorCategory::Numerical, "zone method: non-finite collided flux of tet " + std::to_string(t));
@@ -297,8 +297,7 @@ void store_sources(const transport::TransportProblem& p, transport::TransportRes
 
 }  // namespace
 
-transport::TransportResult solve_zone(const transport::TransportProblem& p, const ZoneSettings& st,
-                                      ProgressSink* progress) {
+transport::TransportResult solve_zone(const transport::TransportProblem& p, const ZoneSettings& st, ProgressSink* progress) {
   const auto t_start = Clock::now();
   p.validate();
   require(st.zone_size > 0 && st.rays_per_zone > 0 && st.tolerance > 0 && st.max_iterations > 0,
@@ -314,10 +313,12 @@ transport::TransportResult solve_zone(const transport::TransportProblem& p, cons
   const Zones z = build_zones(p, st);
   const double seconds_zones = seconds_since(t0);
   note_left_out(p, st, z, res);
-  res.metrics = {{"surface_zones", double(z.np)}, {"gas_zones", double(z.ng)}, {"extinction_classes", double(z.classes.size())}};
+  res.metrics = {
+      {"surface_zones", double(z.np)}, {"gas_zones", double(z.ng)}, {"extinction_classes", double(z.classes.size())}};
   if (z.total_source <= 0) {
-    res.left_out.push_back("no collided-light source (no exitance, no reflected direct light, no first-collision "
-                           "source, no emission): the collided field is zero");
+    res.left_out.push_back(
+        "no collided-light source (no exitance, no reflected direct light, no first-collision "
+        "source, no emission): the collided field is zero");
     res.iterations = 0;
     res.residual = 0;
     transport::compute_energy_balance(p, res);

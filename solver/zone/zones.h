@@ -30,8 +30,8 @@ namespace vst::zone {
 
 struct GasZones {
   int bands = 0;
-  std::vector<std::int32_t> zone_of_tet;      // [tet], -1: not in any gas zone
-  std::vector<std::vector<std::int32_t>> tets;// tets of each zone, ascending
+  std::vector<std::int32_t> zone_of_tet;        // [tet], -1: not in any gas zone
+  std::vector<std::vector<std::int32_t>> tets;  // tets of each zone, ascending
   std::vector<double> V, beta_V, kappa_V, sigma_V, source;
   std::size_t size() const { return tets.size(); }
   double omega(std::size_t g, int b) const {

@@ -58,8 +58,8 @@ value = 1e-5
 TEST(Cli, HelpListsEverySubcommand) {
   const CliRun r = run_vst("--help");
   EXPECT_EQ(r.status, 0);
-  for (const char* s : {"check", "mesh", "solve", "project", "run", "validate", "--output-dir", "--threads",
-                        "--log-level", "--define", "Exit codes:", "4  the solve did not converge"})
+  for (const char* s : {"check", "mesh", "solve", "project", "run", "validate", "--output-dir", "--threads", "--log-level",
+                        "--define", "Exit codes:", "4  the solve did not converge"})
     EXPECT_NE(r.output.find(s), std::string::npos) << s;
   const CliRun solve = run_vst("solve --help");
   EXPECT_EQ(solve.status, 0);
@@ -153,12 +153,15 @@ TEST(Cli, OverrideChangesTheMesh) {
   write(d / "case.toml", kBox);
   ASSERT_EQ(run_vst("mesh -q -o " + (d / "a").string() + " " + (d / "case.toml").string()).status, 0);
   ASSERT_EQ(run_vst("mesh -q -o " + (d / "b").string() + " -D mesh.max_tet_volume=0.002 -D mesh.patch_size=0.5 " +
-                    (d / "case.toml").string()).status, 0);
+                    (d / "case.toml").string())
+                .status,
+            0);
   const auto a = vst::mesh::read_mesh_file(d / "a" / "mesh.h5");
   const auto b = vst::mesh::read_mesh_file(d / "b" / "mesh.h5");
   EXPECT_GT(b.mesh.num_tets(), a.mesh.num_tets());
   EXPECT_LE(b.stats.max_tet_volume, 0.002 * (1 + 1e-9));
-  const CliRun bad = run_vst("mesh -q -D mesh.max_tet_volume=-1 -o " + (d / "c").string() + " " + (d / "case.toml").string());
+  const CliRun bad =
+      run_vst("mesh -q -D mesh.max_tet_volume=-1 -o " + (d / "c").string() + " " + (d / "case.toml").string());
   EXPECT_EQ(bad.status, 1);
   EXPECT_NE(bad.output.find("mesh.max_tet_volume"), std::string::npos) << bad.output;
 }
@@ -248,8 +251,8 @@ max_iterations = 2
   ASSERT_EQ(run_vst("mesh -q " + c).status, 0);
   const CliRun r = run_vst("solve -q " + c);
   EXPECT_EQ(r.status, 4) << r.output;
-  EXPECT_NE(r.output.find("[warning] solve dom frame 0 (t = 0 s) did not converge: band R: residual"),
-            std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("[warning] solve dom frame 0 (t = 0 s) did not converge: band R: residual"), std::string::npos)
+      << r.output;
   EXPECT_NE(r.output.find("--allow-unconverged"), std::string::npos) << r.output;
   ASSERT_TRUE(fs::exists(d / "out" / "solution.h5"));  // written, to inspect
   const auto s = vst::solver::read_solution_file(d / "out" / "solution.h5");

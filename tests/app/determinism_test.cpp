@@ -90,7 +90,8 @@ void expect_same(const fs::path& a, const fs::path& b, bool solved) {
   EXPECT_EQ(ma.mesh.boundary_face_patch, mb.mesh.boundary_face_patch);
   EXPECT_EQ(ma.medium_frames, mb.medium_frames);
   if (solved) {
-    const auto sa = vst::solver::read_solution_file(a / "solution.h5"), sb = vst::solver::read_solution_file(b / "solution.h5");
+    const auto sa = vst::solver::read_solution_file(a / "solution.h5"),
+               sb = vst::solver::read_solution_file(b / "solution.h5");
     ASSERT_EQ(sa.solution.frames.size(), sb.solution.frames.size());
     for (std::size_t f = 0; f < sa.solution.frames.size(); ++f) {
       EXPECT_EQ(sa.solution.frames[f].patch_radiance, sb.solution.frames[f].patch_radiance);

@@ -76,9 +76,7 @@ pid_t spawn_vst(const fs::path& case_file) {
 // Every output present is complete: mesh.h5 reads, images open with all their pixels,
 // metrics.json and the sensor CSV end where a complete file ends.
 void expect_outputs_complete(const fs::path& out, const std::string& when) {
-  if (fs::exists(out / "mesh.h5")) {
-    EXPECT_NO_THROW(vst::mesh::read_mesh_file(out / "mesh.h5")) << when;
-  }
+  if (fs::exists(out / "mesh.h5")) { EXPECT_NO_THROW(vst::mesh::read_mesh_file(out / "mesh.h5")) << when; }
   if (!fs::exists(out)) return;
   for (const auto& e : fs::recursive_directory_iterator(out)) {
     if (!e.is_regular_file()) continue;
@@ -96,12 +94,8 @@ void expect_outputs_complete(const fs::path& out, const std::string& when) {
       const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
       ASSERT_FALSE(text.empty()) << when << ": " << p;
       const char last = text.find_last_not_of(" \n") == std::string::npos ? ' ' : text[text.find_last_not_of(" \n")];
-      if (ext == ".json") {
-        EXPECT_EQ(last, '}') << when << ": " << p;
-      }
-      if (ext == ".xdmf") {
-        EXPECT_EQ(text.substr(text.find_last_not_of(" \n") - 6, 7), "</Xdmf>") << when << ": " << p;
-      }
+      if (ext == ".json") { EXPECT_EQ(last, '}') << when << ": " << p; }
+      if (ext == ".xdmf") { EXPECT_EQ(text.substr(text.find_last_not_of(" \n") - 6, 7), "</Xdmf>") << when << ": " << p; }
     }
   }
 }

@@ -31,20 +31,17 @@ TEST(ResourceCheck, AnImpossibleMeshIsRefusedNamingTheKey) {
 }
 
 TEST(ResourceCheck, AHugeImageAndAHugeAngularSetAreRefusedNamingTheirKeys) {
-  const Case img = box_case("[[camera]]\nname = \"big\"\nposition = [1, 1, 1]\nlook_at = [5, 5, 1]\nresolution = [16384, 16384]\n");
+  const Case img =
+      box_case("[[camera]]\nname = \"big\"\nposition = [1, 1, 1]\nlook_at = [5, 5, 1]\nresolution = [16384, 16384]\n");
   try {
     check_resources(img, 4.0 * (1ull << 30));  // 16384^2 x 7 x 8 B = 14 GiB
     FAIL();
-  } catch (const Error& e) {
-    EXPECT_NE(e.message().find("camera.resolution"), std::string::npos) << e.message();
-  }
+  } catch (const Error& e) { EXPECT_NE(e.message().find("camera.resolution"), std::string::npos) << e.message(); }
   const Case dom = box_case("[mesh]\nmax_tet_volume = 1e-4\n[solver]\nmethod = \"dom\"\nquadrature = \"FVM64x256\"\n");
   try {
     check_resources(dom, 24.0 * (1ull << 30));
     FAIL();
-  } catch (const Error& e) {
-    EXPECT_NE(e.message().find("solver.quadrature"), std::string::npos) << e.message();
-  }
+  } catch (const Error& e) { EXPECT_NE(e.message().find("solver.quadrature"), std::string::npos) << e.message(); }
 }
 
 TEST(ResourceCheck, OrdinaryCasesPass) {

@@ -23,9 +23,7 @@ void expect_case_error(const std::string& text, int line, const std::string& nee
   } catch (const Error& e) {
     const std::string msg = e.what();
     EXPECT_NE(msg.find("bad.toml"), std::string::npos) << msg;
-    if (line > 0) {
-      EXPECT_NE(msg.find("bad.toml:" + std::to_string(line)), std::string::npos) << msg;
-    }
+    if (line > 0) { EXPECT_NE(msg.find("bad.toml:" + std::to_string(line)), std::string::npos) << msg; }
     EXPECT_NE(msg.find(needle), std::string::npos) << msg;
   }
 }
@@ -80,8 +78,7 @@ TEST(Case, GeometryIsChecked) {
   expect_case_error("schema = 1\n", 0, "enclosure");
   expect_case_error(kMinimal + "[[surface]]\nmin = [0, 0, 0]\nmax = [0, 1, 1]\nmaterial = \"nowhere\"\n", 0,
                     "no [[material]] named 'nowhere'");
-  expect_case_error(kMinimal + "[[surface]]\nmin = [0, 0, 0]\nmax = [1, 1, 1]\nmaterial = \"default\"\n", 7,
-                    "zero extent");
+  expect_case_error(kMinimal + "[[surface]]\nmin = [0, 0, 0]\nmax = [1, 1, 1]\nmaterial = \"default\"\n", 7, "zero extent");
 }
 
 TEST(Case, MissingFilesAreRejected) {
@@ -107,8 +104,8 @@ TEST(Case, DuplicateNamesAreRejected) {
 
 TEST(Case, OverridesReplaceValuesBeforeValidation) {
   const std::string with_stone = kMinimal + "[[material]]\nname = \"stone\"\n";
-  const Case c = parse_case(with_stone, "ok.toml", {"mesh.patch_size=0.25", "enclosure.0.material=\"stone\"",
-                                                    "title=corridor"});
+  const Case c =
+      parse_case(with_stone, "ok.toml", {"mesh.patch_size=0.25", "enclosure.0.material=\"stone\"", "title=corridor"});
   EXPECT_DOUBLE_EQ(c.mesh.patch_size, 0.25);
   EXPECT_EQ(c.title, "corridor");
   EXPECT_EQ(c.enclosures[0].material, "stone");
@@ -140,8 +137,8 @@ TEST(SolverSettings, EveryEnumKeyParses) {
   for (const auto& s : spellings<DomScheme>())
     EXPECT_EQ(parse_case(kMinimal + "[solver]\nscheme = \"" + s.name + "\"\n", "ok.toml").solver.scheme, s.value) << s.name;
   for (const auto& s : spellings<DomAcceleration>())
-    EXPECT_EQ(parse_case(kMinimal + "[solver]\nacceleration = \"" + s.name + "\"\n", "ok.toml").solver.acceleration,
-              s.value) << s.name;
+    EXPECT_EQ(parse_case(kMinimal + "[solver]\nacceleration = \"" + s.name + "\"\n", "ok.toml").solver.acceleration, s.value)
+        << s.name;
   const Case q = parse_case(kMinimal + "[solver]\nquadrature = \"FVM4x8\"\n", "ok.toml");
   EXPECT_EQ(q.solver.quadrature.family, QuadratureSpec::Family::PolarAzimuthal);
   EXPECT_EQ(q.solver.quadrature.n_theta, 4);
@@ -152,8 +149,10 @@ TEST(SolverSettings, EveryEnumKeyParses) {
   EXPECT_STREQ(to_string(DomScheme::Step), "step");
   EXPECT_STREQ(to_string(DomAcceleration::None), "none");
   // The camera type was an enum already.
-  const Case cam = parse_case(kMinimal + "[[camera]]\nname = \"c\"\ntype = \"equirectangular\"\nposition = [0.5, 0.5, "
-                                         "0.5]\nlook_at = [1, 0.5, 0.5]\n", "ok.toml");
+  const Case cam = parse_case(kMinimal +
+                                  "[[camera]]\nname = \"c\"\ntype = \"equirectangular\"\nposition = [0.5, 0.5, "
+                                  "0.5]\nlook_at = [1, 0.5, 0.5]\n",
+                              "ok.toml");
   EXPECT_EQ(cam.cameras[0].type, Camera::Type::Equirectangular);
 }
 
@@ -204,9 +203,10 @@ TEST(Quadrature, AcceptsTheDocumentedForms) {
 }
 
 TEST(Quadrature, RefusesEverythingElseWithItsLocation) {
-  for (const char* bad : {"", "S", "S0", "S3", "S18", "s8", "S-4", "S+4", "S 8", "S8 ", "T0", "T21", "T1.5", "FVM",
-                          "FVM4", "FVMx8", "FVM4x", "FVM3x8", "FVM66x8", "FVM4x6", "FVM4x260", "FVM4x8x", "FDS",
-                          "FDS7", "FDS10001", "FDS1e3", "X8", "S1234567", "LS8"}) {
+  for (const char* bad :
+       {"",         "S",       "S0",   "S3",   "S18",      "s8",     "S-4",   "S+4",      "S 8",     "S8 ",
+        "T0",       "T21",     "T1.5", "FVM",  "FVM4",     "FVMx8",  "FVM4x", "FVM3x8",   "FVM66x8", "FVM4x6",
+        "FVM4x260", "FVM4x8x", "FDS",  "FDS7", "FDS10001", "FDS1e3", "X8",    "S1234567", "LS8"}) {
     SCOPED_TRACE(bad);
     EXPECT_FALSE(try_parse_quadrature(bad).has_value());
     try {

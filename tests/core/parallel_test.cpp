@@ -60,18 +60,17 @@ TEST_P(ParallelFor, ErrorArrivesWithItsCategoryAndMessage) {
 }
 
 TEST_P(ParallelFor, OtherExceptionTypesKeepTheirType) {
-  EXPECT_THROW(parallel_for(0, 50, Schedule::dynamic(), [](std::int64_t i) {
-                 if (i == 10) throw std::out_of_range("index 10");
-               }),
+  EXPECT_THROW(parallel_for(0, 50, Schedule::dynamic(),
+                            [](std::int64_t i) {
+                              if (i == 10) throw std::out_of_range("index 10");
+                            }),
                std::out_of_range);
   try {
     parallel_for(0, 50, Schedule::static_blocks(), [](std::int64_t i) {
       if (i == 49) throw 42;  // not even a std::exception
     });
     FAIL() << "no exception";
-  } catch (int v) {
-    EXPECT_EQ(v, 42);
-  }
+  } catch (int v) { EXPECT_EQ(v, 42); }
 }
 
 TEST_P(ParallelFor, ManyThrowingAtOnceGiveTheLowestIteration) {
@@ -92,16 +91,15 @@ TEST_P(ParallelFor, ManyThrowingAtOnceGiveTheLowestIteration) {
 
 TEST_P(ParallelFor, IterationsAboveAFailureSkipTheirWork) {
   std::atomic<int> after{0};
-  EXPECT_THROW(parallel_for(0, 100000, Schedule::dynamic(), [&](std::int64_t i) {
-                 if (i == 0) throw Error(ErrorCategory::Internal, "first");
-                 ++after;
-               }),
+  EXPECT_THROW(parallel_for(0, 100000, Schedule::dynamic(),
+                            [&](std::int64_t i) {
+                              if (i == 0) throw Error(ErrorCategory::Internal, "first");
+                              ++after;
+                            }),
                Error);
   // With one thread nothing runs after the failure; with several, iterations that other
   // threads began before it still finish (how many depends on timing, so not checked).
-  if (GetParam() == 1) {
-    EXPECT_EQ(after.load(), 0);
-  }
+  if (GetParam() == 1) { EXPECT_EQ(after.load(), 0); }
 }
 
 TEST(ExceptionCapture, SkipsOnlyAboveTheLowestFailure) {
@@ -121,9 +119,7 @@ TEST(ExceptionCapture, SkipsOnlyAboveTheLowestFailure) {
   try {
     c.rethrow();
     FAIL() << "no exception";
-  } catch (const Error& e) {
-    EXPECT_EQ(e.message(), "10");
-  }
+  } catch (const Error& e) { EXPECT_EQ(e.message(), "10"); }
   // A set-up failure comes before every iteration.
   c.run([] { throw Error(ErrorCategory::Internal, "setup"); });
   EXPECT_TRUE(c.skips(0));
@@ -187,9 +183,7 @@ TEST_P(ParallelFor, CaptureInsideAnOwnRegion) {
   try {
     capture.rethrow();
     FAIL() << "no exception";
-  } catch (const Error& e) {
-    EXPECT_EQ(e.message(), "row 250");
-  }
+  } catch (const Error& e) { EXPECT_EQ(e.message(), "row 250"); }
   ExceptionCapture clean;
   EXPECT_FALSE(clean.failed());
   EXPECT_NO_THROW(clean.rethrow());

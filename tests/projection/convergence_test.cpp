@@ -42,8 +42,8 @@ std::unique_ptr<ScatterScene> make_scene() {
   // Out of the camera's view: a point light seen through a scattering medium makes the pixel
   // around it an estimator of infinite variance (the in-scatter integral ~ 1/D, D the distance of
   // the ray from the light), which no estimator converges as spp^-1/2 for.
-  sc->lights.add(std::make_unique<lights::PointLight>("bulb", glm::dvec3(0.35, 0.45, 0.9), 100.0,
-                                                      sc->bands.emission(Rgb(1.0), 1.0)));
+  sc->lights.add(
+      std::make_unique<lights::PointLight>("bulb", glm::dvec3(0.35, 0.45, 0.9), 100.0, sc->bands.emission(Rgb(1.0), 1.0)));
   sc->engine = std::make_unique<direct::DirectLight>(*sc->walker, sc->medium, sc->lights);
   sc->surfaces = std::make_unique<SurfaceShading>(sc->s.c, sc->s.file, sc->bands);
   GatherScene g;
@@ -89,8 +89,8 @@ TEST(Convergence, SingleScatteringErrorFallsAsInverseSquareRootOfSamples) {
   const double slope = (log_e[2] - log_e[0]) / (log_n[2] - log_n[0]);
   std::printf("single-scatter RMSE at 4/16/64 spp: %.4g %.4g %.4g cd/m^2 (mean %.4g), slope %.3f\n", std::exp(log_e[0]),
               std::exp(log_e[1]), std::exp(log_e[2]), mean_ref, slope);
-  EXPECT_NEAR(slope, -0.5, 0.12) << "rmse " << std::exp(log_e[0]) << " " << std::exp(log_e[1]) << " "
-                                 << std::exp(log_e[2]) << " (mean " << mean_ref << ")";
+  EXPECT_NEAR(slope, -0.5, 0.12) << "rmse " << std::exp(log_e[0]) << " " << std::exp(log_e[1]) << " " << std::exp(log_e[2])
+                                 << " (mean " << mean_ref << ")";
   EXPECT_LT(log_e[1], log_e[0]);
   EXPECT_LT(log_e[2], log_e[1]);
 }

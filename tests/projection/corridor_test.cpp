@@ -38,8 +38,7 @@ double number_after(const std::string& json, const std::string& key, std::size_t
 TEST(Corridor, ImagesSensorsAndSignVerdictFromMeshAlone) {
   const fs::path case_file = fs::path(VST_SOURCE_DIR) / "cases" / "corridor" / "case.toml";
   Case c = load_case(case_file);
-  if (!fs::exists(c.materials[std::size_t(c.material_index("exit_sign"))].texture))
-    GTEST_SKIP() << "shared assets missing";
+  if (!fs::exists(c.materials[std::size_t(c.material_index("exit_sign"))].texture)) GTEST_SKIP() << "shared assets missing";
   const mesh::MeshFile file = mesh::build_mesh(c);
   const fs::path out = fs::temp_directory_path() / ("vst_corridor_" + std::to_string(::getpid()));
   fs::remove_all(out);
@@ -56,11 +55,12 @@ TEST(Corridor, ImagesSensorsAndSignVerdictFromMeshAlone) {
   EXPECT_LT(l_face, 200.0);  // 200 cd/m^2 at the sign, attenuated by 4.5 m of K = 0.348 smoke
   EXPECT_NEAR(number_after(m, "K_mean_per_m", sign), 0.348, 1e-6);
   EXPECT_GT(number_after(m, "E_mean"), 0.0);
-  std::printf("corridor (light smoke): %zu rays, %.3g s render, %.3g rays/s, %.3g tet steps/s, total %.3g s; "
-              "sign L_face %.3g cd/m^2, contrast %.3g; floor E_mean %.3g lx, U0 %.3g\n",
-              std::size_t(light.rays), light.render_seconds, light.rays / light.render_seconds,
-              light.tet_steps / light.render_seconds, light.total_seconds, l_face, number_after(m, "contrast", sign),
-              number_after(m, "E_mean"), number_after(m, "uniformity_min_mean"));
+  std::printf(
+      "corridor (light smoke): %zu rays, %.3g s render, %.3g rays/s, %.3g tet steps/s, total %.3g s; "
+      "sign L_face %.3g cd/m^2, contrast %.3g; floor E_mean %.3g lx, U0 %.3g\n",
+      std::size_t(light.rays), light.render_seconds, light.rays / light.render_seconds,
+      light.tet_steps / light.render_seconds, light.total_seconds, l_face, number_after(m, "contrast", sign),
+      number_after(m, "E_mean"), number_after(m, "uniformity_min_mean"));
 
   // Dense smoke (K = 8700 * 4e-4 = 3.48 1/m): the sign face is much darker.
   Case dense = c;

@@ -52,8 +52,8 @@ std::unique_ptr<Scene> make_scene() {
   testing::set_wall_material(sc->s, 0, 4.0, m);  // end wall
   sc->walker = std::make_unique<mesh::TetWalker>(sc->s.file.mesh);
   sc->medium = direct::MediumOptics::from_mesh_file(sc->s.file, 0, sc->s.c.medium, sc->bands);
-  sc->lights.add(std::make_unique<lights::PointLight>("lamp", glm::dvec3(1.6, 0.6, 1.3), 8.0,
-                                                      sc->bands.emission(Rgb(1.0), 1.0)));
+  sc->lights.add(
+      std::make_unique<lights::PointLight>("lamp", glm::dvec3(1.6, 0.6, 1.3), 8.0, sc->bands.emission(Rgb(1.0), 1.0)));
   sc->engine = std::make_unique<direct::DirectLight>(*sc->walker, sc->medium, sc->lights);
   sc->depth = std::make_unique<direct::LightDepth>(*sc->walker, sc->medium, sc->lights);
   sc->view = std::make_unique<direct::ViewDirect>(*sc->walker, sc->medium, sc->lights, *sc->depth);
@@ -77,8 +77,8 @@ std::vector<double> render_y(const Scene& sc, bool deterministic, int spp, std::
   RenderOptions ro;
   ro.frame_label = "frame 0";
   if (deterministic) ro.fixed_pattern = pattern;
-  RenderResult r = render(cam, deterministic ? *sc.deterministic : *sc.stochastic, sc.walker->locate(c.position), ro,
-                          nullptr);
+  RenderResult r =
+      render(cam, deterministic ? *sc.deterministic : *sc.stochastic, sc.walker->locate(c.position), ro, nullptr);
   return r.image.luminance(sc.bands);
 }
 

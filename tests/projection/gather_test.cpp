@@ -138,7 +138,8 @@ TEST(Gather, IsothermalMediumInBlackBoxGivesPlanckTimesEmissivityOfTheChord) {
   CameraModel cam(c);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
-      const double e = pixel_expectation(cam, x, y, [&](const ViewRay& r) { return B * -std::expm1(-1.3 * wall_distance(s, r)); });
+      const double e =
+          pixel_expectation(cam, x, y, [&](const ViewRay& r) { return B * -std::expm1(-1.3 * wall_distance(s, r)); });
       ASSERT_NEAR(ch["grey"][std::size_t(y) * w + x], e, 1e-6 * e) << x << " " << y;
       ASSERT_EQ(ch["grey"][std::size_t(y) * w + x], ch["Y"][std::size_t(y) * w + x]);
     }

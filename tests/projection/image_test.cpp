@@ -21,7 +21,7 @@ TEST(ToneMap, ReinhardOnLuminanceAtTheReferencePoint) {
   const optics::BandSet bands = optics::BandSet::rgb();
   BandImage img(3, 1, 3);
   for (int b = 0; b < 3; ++b) {
-    img.pixel(0, 0)[b] = kReferenceLuminance;       // Ls = 1 -> Ld = 1/2
+    img.pixel(0, 0)[b] = kReferenceLuminance;        // Ls = 1 -> Ld = 1/2
     img.pixel(1, 0)[b] = 0.5 * kReferenceLuminance;  // with +1 EV the same
     img.pixel(2, 0)[b] = 0;
   }

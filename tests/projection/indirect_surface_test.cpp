@@ -19,8 +19,8 @@ constexpr double kPi = std::numbers::pi;
 
 struct Fixture {
   BoxScene s;
-  int sign = -1;       // the sign region's patch
-  int black = -1;      // a black region's patch
+  int sign = -1;   // the sign region's patch
+  int black = -1;  // a black region's patch
   std::unique_ptr<SurfaceShading> shading;
   solver::FrameSolution frame;
 };
@@ -121,12 +121,8 @@ TEST(IndirectSurface, NoSeamsWithinAPlaneAndNoMixingAcrossCorners) {
     if (p == f.black) continue;  // its own E is undefined (and its radiance 0)
     for (int c = 0; c < 3; ++c) {
       const double E = is.corner_irradiance(std::int32_t(face), c, 0);
-      if (patch.normal.z < -0.5) {
-        EXPECT_EQ(E, 5.0);
-      }
-      if (patch.normal.y > 0.5) {
-        EXPECT_NEAR(E, 10.0, 1e-12);
-      }
+      if (patch.normal.z < -0.5) { EXPECT_EQ(E, 5.0); }
+      if (patch.normal.y > 0.5) { EXPECT_NEAR(E, 10.0, 1e-12); }
       EXPECT_GE(E, 5.0 - 1e-12);
       EXPECT_LE(E, 20.0 + 1e-12);
     }

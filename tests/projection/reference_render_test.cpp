@@ -37,8 +37,10 @@ struct Built {
   direct::SceneLights lights;
   montecarlo::PathTracer tracer;
   Built(const BoxScene& s, montecarlo::PathTracerSettings settings = {})
-      : bands(optics::BandSet::from_settings(s.c.solver)), walker(s.file.mesh),
-        medium(direct::MediumOptics::from_mesh_file(s.file, 0, s.c.medium, bands)), surfaces(s.c, s.file, bands),
+      : bands(optics::BandSet::from_settings(s.c.solver)),
+        walker(s.file.mesh),
+        medium(direct::MediumOptics::from_mesh_file(s.file, 0, s.c.medium, bands)),
+        surfaces(s.c, s.file, bands),
         lights(direct::SceneLights::from_case(s.c, bands, s.file.mesh)),
         tracer(walker, medium, lights, reference_surfaces(surfaces, s.file.mesh, lights), settings) {}
 };
@@ -68,8 +70,7 @@ TEST(ReferenceRender, IsothermalGreyEnclosureIsBlackBodyEverywhere) {
   const CameraModel cam(s.c.cameras[0]);
   ReferenceOptions ro;
   ro.frame_label = "frame 0";
-  const ReferenceImage img =
-      render_reference(cam, b.tracer, b.bands, b.walker.locate(cam.settings().position), ro, nullptr);
+  const ReferenceImage img = render_reference(cam, b.tracer, b.bands, b.walker.locate(cam.settings().position), ro, nullptr);
   const double B = optics::grey_surface_radiance(1.0, 600);  // sigma T^4 / pi
   for (int y = 0; y < 6; ++y)
     for (int x = 0; x < 8; ++x) {
@@ -77,8 +78,8 @@ TEST(ReferenceRender, IsothermalGreyEnclosureIsBlackBodyEverywhere) {
       EXPECT_NEAR(v, B, 4.5 * se) << "pixel " << x << ", " << y << ": " << v << " +- " << se;
       EXPECT_LT(se, 0.05 * B);
     }
-  std::printf("reference render: %llu paths in %.3f s = %.3g paths/s (%d threads)\n",
-              (unsigned long long)img.stats.paths, img.seconds, img.paths_per_second(), img.threads);
+  std::printf("reference render: %llu paths in %.3f s = %.3g paths/s (%d threads)\n", (unsigned long long)img.stats.paths,
+              img.seconds, img.paths_per_second(), img.threads);
 }
 
 // Mean and standard error of the Gatherer over n seeds of one ray.

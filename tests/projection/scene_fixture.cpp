@@ -65,7 +65,8 @@ int add_region(BoxScene& s, const std::string& name, const glm::dvec3& lo, const
   for (std::size_t b = 0; b < m.boundary_faces.size(); ++b) {
     const auto& f = m.boundary_faces[b];
     const glm::dvec3 c = (m.points[static_cast<std::size_t>(f[0])] + m.points[static_cast<std::size_t>(f[1])] +
-                          m.points[static_cast<std::size_t>(f[2])]) / 3.0;
+                          m.points[static_cast<std::size_t>(f[2])]) /
+        3.0;
     bool inside = std::abs(c[axis] - lo[axis]) < 1e-12;
     for (int a = 0; a < 3; ++a)
       if (a != axis) inside = inside && c[a] > lo[a] && c[a] < hi[a];

@@ -39,8 +39,7 @@ Floor make_floor(double extinction) {
 void check_floor(double extinction) {
   Floor f = make_floor(extinction);
   mesh::TetWalker walker(f.scene.file.mesh);
-  direct::MediumOptics medium =
-      direct::MediumOptics::from_mesh_file(f.scene.file, 0, f.scene.c.medium, f.bands);
+  direct::MediumOptics medium = direct::MediumOptics::from_mesh_file(f.scene.file, 0, f.scene.c.medium, f.bands);
   direct::SceneLights lights;
   lights.add(std::make_unique<lights::PointLight>("bulb", f.light, f.intensity, f.bands.emission(Rgb(1.0), 1.0)));
   direct::DirectLight engine(walker, medium, lights);

@@ -79,8 +79,8 @@ TEST(Signs, JinEstimateIsCOverKInHomogeneousSmoke) {
   const optics::BandSet bands = optics::BandSet::rgb();
   mesh::TetWalker walker(sc.s.file.mesh);
   const double kb[3] = {0.2, 0.5, 0.9}, zero[3] = {0, 0, 0};
-  direct::MediumOptics m = direct::MediumOptics::homogeneous(sc.s.file.mesh.num_tets(), kb, zero,
-                                                             std::vector<optics::PhaseFunction>(3));
+  direct::MediumOptics m =
+      direct::MediumOptics::homogeneous(sc.s.file.mesh.num_tets(), kb, zero, std::vector<optics::PhaseFunction>(3));
   SignInfo info;
   info.centre = {4, 0.5, 0.5};
   info.emitting = false;

@@ -93,9 +93,7 @@ TEST(Stage, CameraFilterAndOutputSwitches) {
   try {
     run_projection_stage(s.c, s.file, nullptr, out, nullptr, std::string("nope"));
     FAIL();
-  } catch (const Error& e) {
-    EXPECT_EQ(e.category(), ErrorCategory::Usage);
-  }
+  } catch (const Error& e) { EXPECT_EQ(e.category(), ErrorCategory::Usage); }
   fs::remove_all(out);
 }
 

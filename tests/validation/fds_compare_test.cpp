@@ -122,9 +122,9 @@ TEST(FdsCompareMapping, BoundaryFileLookupFindsTheRightPatchAndValue) {
     const char* id;
     glm::dvec3 p, n;
   };
-  for (const Probe& pr : {Probe{"QINC_CEIL_X105", {1.05, 0.65, 2.4}, {0, 0, 1}},
-                          Probe{"QINC_FLOOR_X305", {3.05, 0.65, 0.0}, {0, 0, -1}},
-                          Probe{"QINC_WALL_X205", {2.05, 0.0, 1.2}, {0, -1, 0}}}) {
+  for (const Probe& pr :
+       {Probe{"QINC_CEIL_X105", {1.05, 0.65, 2.4}, {0, 0, 1}}, Probe{"QINC_FLOOR_X305", {3.05, 0.65, 0.0}, {0, 0, -1}},
+        Probe{"QINC_WALL_X205", {2.05, 0.0, 1.2}, {0, -1, 0}}}) {
     const fc::DevcSeries* d = f.find_devc(pr.id);
     ASSERT_NE(d, nullptr) << pr.id;
     const int p = fc::find_boundary_patch(f, f.incident_flux, pr.p, pr.n);
@@ -156,9 +156,9 @@ TEST(FdsCompareMapping, LayerHeightFollowsTheTemperatureProfile) {
 class FdsCompareEquilibrium : public ::testing::Test {
 protected:
   static void SetUpTestSuite() {
-    c_ = new vst::Case(vst::mesh::load_stage_case(
-        kCase, {"mesh.max_tet_volume=0.1", "mesh.patch_size=0.8", "solver.zone_size=0.8", "solver.rays_per_zone=400",
-                "solver.quadrature=\"S8\""}));
+    c_ = new vst::Case(vst::mesh::load_stage_case(kCase,
+                                                  {"mesh.max_tet_volume=0.1", "mesh.patch_size=0.8", "solver.zone_size=0.8",
+                                                   "solver.rays_per_zone=400", "solver.quadrature=\"S8\""}));
     file_ = new vst::mesh::MeshFile(vst::mesh::build_mesh(*c_));
   }
   static void TearDownTestSuite() {
@@ -198,9 +198,7 @@ TEST_F(FdsCompareEquilibrium, FrameZeroIsIsothermalAt20C) {
   EXPECT_EQ(ff.fallback_faces, 0u);
   for (double T : ff.temperature) EXPECT_NEAR(T, 293.15, 1e-9);
   for (std::size_t p = 0; p < ff.wall_temperature.size(); ++p)
-    if (std::isfinite(ff.wall_temperature[p])) {
-      EXPECT_NEAR(ff.wall_temperature[p], 293.15, 1e-4);
-    }
+    if (std::isfinite(ff.wall_temperature[p])) { EXPECT_NEAR(ff.wall_temperature[p], 293.15, 1e-4); }
 }
 
 TEST_F(FdsCompareEquilibrium, DiscreteOrdinatesGiveBlackbodyRadiationWhateverKappa) {
@@ -236,13 +234,9 @@ TEST_F(FdsCompareEquilibrium, ZoneMethodGivesBlackbodyRadiationWhateverKappa) {
       GV += r.G[t] * file_->mesh.tet_volume(t);
       V += file_->mesh.tet_volume(t);
     }
-    if (!vary) {
-      EXPECT_NEAR(GV / V / (4 * sT4), 1.0, 1e-6) << "zone (gathered): volume mean of G";
-    }
+    if (!vary) { EXPECT_NEAR(GV / V / (4 * sT4), 1.0, 1e-6) << "zone (gathered): volume mean of G"; }
     for (std::size_t p = 0; p < r.q_inc.size(); ++p) {
-      if (!ft.problem.open[p]) {
-        EXPECT_NEAR(r.q_inc[p] / sT4, 1.0, 1e-6) << "patch " << p;
-      }
+      if (!ft.problem.open[p]) { EXPECT_NEAR(r.q_inc[p] / sT4, 1.0, 1e-6) << "patch " << p; }
     }
   }
 }

@@ -18,7 +18,8 @@ PolyMesh poly(mesh::TetMesh& m) {
   std::vector<int> patch(m.boundary_faces.size());
   for (std::size_t b = 0; b < patch.size(); ++b) {
     const auto& f = m.boundary_faces[b];
-    patch[b] = m.points[std::size_t(f[0])].z == 0 && m.points[std::size_t(f[1])].z == 0 && m.points[std::size_t(f[2])].z == 0;
+    patch[b] =
+        m.points[std::size_t(f[0])].z == 0 && m.points[std::size_t(f[1])].z == 0 && m.points[std::size_t(f[2])].z == 0;
   }
   return make_poly_mesh(m, patch, {"walls", "floor"});
 }
@@ -42,7 +43,8 @@ void check_invariants(const mesh::TetMesh& m, const PolyMesh& pm) {
   for (std::size_t f = 0; f < pm.num_internal(); ++f) {
     EXPECT_LT(pm.owner[f], pm.neighbour[f]);
     if (f > 0) {
-      const bool ordered = pm.owner[f - 1] < pm.owner[f] || (pm.owner[f - 1] == pm.owner[f] && pm.neighbour[f - 1] < pm.neighbour[f]);
+      const bool ordered =
+          pm.owner[f - 1] < pm.owner[f] || (pm.owner[f - 1] == pm.owner[f] && pm.neighbour[f - 1] < pm.neighbour[f]);
       EXPECT_TRUE(ordered) << "internal face " << f;
     }
     const glm::dvec3 d = m.tet_centroid(std::size_t(pm.neighbour[f])) - m.tet_centroid(std::size_t(pm.owner[f]));
@@ -108,17 +110,20 @@ TEST(OpenFoamExport, TwoTetsShareOneInternalFaceOwnedByTheLowerCell) {
 }
 
 TEST(OpenFoamImport, ReadsUniformListAndCompactFieldForms) {
-  const std::string text = "FoamFile { version 2.0; format ascii; class volScalarField; object G; }\n"
-                           "dimensions [1 0 -3 0 0 0 0];\n/* block */ internalField nonuniform List<scalar> 3(1 2.5 -3e-2);\n"
-                           "boundaryField\n{\n  walls { type calculated; value nonuniform List<scalar> 2{7}; }\n"
-                           "  floor { type greyDiffusiveRadiation; sub { a 1; } value uniform 4; } // comment\n}\n";
+  const std::string text =
+      "FoamFile { version 2.0; format ascii; class volScalarField; object G; }\n"
+      "dimensions [1 0 -3 0 0 0 0];\n/* block */ internalField nonuniform List<scalar> 3(1 2.5 -3e-2);\n"
+      "boundaryField\n{\n  walls { type calculated; value nonuniform List<scalar> 2{7}; }\n"
+      "  floor { type greyDiffusiveRadiation; sub { a 1; } value uniform 4; } // comment\n}\n";
   const ScalarField f = parse_scalar_field(text, 3, {{"walls", 2}, {"floor", 3}}, "test");
   EXPECT_EQ(f.internal, (std::vector<double>{1, 2.5, -0.03}));
   EXPECT_EQ(f.boundary.at("walls"), (std::vector<double>{7, 7}));
   EXPECT_EQ(f.boundary.at("floor"), (std::vector<double>{4, 4, 4}));
   EXPECT_THROW(parse_scalar_field(text, 4, {}, "test"), Error);  // wrong cell count
-  const auto b = parse_boundary("FoamFile { class polyBoundaryMesh; }\n2\n(\n walls { type wall; inGroups 1(wall); nFaces 3; startFace 1; }\n"
-                                " floor { type wall; nFaces 1; startFace 4; }\n)\n", "test");
+  const auto b = parse_boundary(
+      "FoamFile { class polyBoundaryMesh; }\n2\n(\n walls { type wall; inGroups 1(wall); nFaces 3; startFace 1; }\n"
+      " floor { type wall; nFaces 1; startFace 4; }\n)\n",
+      "test");
   ASSERT_EQ(b.size(), 2u);
   EXPECT_EQ(b[1].name, "floor");
   EXPECT_EQ(b[0].size, 3u);

@@ -180,12 +180,13 @@ TEST(Plot, LegendMakesRoomRatherThanHideAMarker) {
   // Markers in all four corners of the data: the legend must not cover any of them.
   std::vector<Series> s{points({0, 1, 0, 1}, {0, 0, 1, 1}, false, true, "a rather long legend label for corners")};
   for (bool log : {false, true}) {
-    const Rendered r = render({"", "", "", false, log}, log ? std::vector<Series>{points({0, 1, 0, 1}, {1, 1, 10, 10}, false, true, "x")} : s);
+    const Rendered r = render({"", "", "", false, log},
+                              log ? std::vector<Series>{points({0, 1, 0, 1}, {1, 1, 10, 10}, false, true, "x")} : s);
     const auto all = blobs(r.image, series_colour(0));
     int outside_legend = 0;
     for (const Blob& b : all)
-      outside_legend += !(b.cx >= r.legend_x0 - 8 && b.cx <= r.legend_x1 + 8 && b.cy >= r.legend_y0 - 8 &&
-                          b.cy <= r.legend_y1 + 8);
+      outside_legend +=
+          !(b.cx >= r.legend_x0 - 8 && b.cx <= r.legend_x1 + 8 && b.cy >= r.legend_y0 - 8 && b.cy <= r.legend_y1 + 8);
     EXPECT_EQ(outside_legend, 4) << "log " << log;
   }
 }
@@ -225,9 +226,7 @@ TEST(Plot, BadLengthIsAnInternalError) {
   try {
     render({}, {points({1, 2, 3}, {1, 2}, true, true)});
     FAIL() << "no error";
-  } catch (const Error& e) {
-    EXPECT_EQ(e.category(), ErrorCategory::Internal);
-  }
+  } catch (const Error& e) { EXPECT_EQ(e.category(), ErrorCategory::Internal); }
 }
 
 TEST(Plot, WritesAnRgbPngAndNamesTheFileOnFailure) {

@@ -21,9 +21,9 @@ const std::string kCase = std::string(VST_SOURCE_DIR) + "/validation/cases/point
 
 std::string comparison(const std::string& name, const std::string& settings, const std::string& extra = "") {
   return "[[comparison]]\nname = \"" + name + "\"\ncase = \"" + kCase +
-         "\"\nevaluator = \"sensor_point_light\"\nquantity = \"E on the grid\"\nreference = \"I cos / r^2\"\n"
-         "source = \"inverse-square law\"\nmetric = \"max_rel_error\"\ntolerance = 1e-9\nsettings = " +
-         settings + "\n" + extra + "\n";
+      "\"\nevaluator = \"sensor_point_light\"\nquantity = \"E on the grid\"\nreference = \"I cos / r^2\"\n"
+      "source = \"inverse-square law\"\nmetric = \"max_rel_error\"\ntolerance = 1e-9\nsettings = " +
+      settings + "\n" + extra + "\n";
 }
 
 std::string read(const fs::path& p) {
@@ -134,7 +134,7 @@ Row row(const std::string& name, double seconds, double error, bool pass, bool m
 }
 
 TEST(ReportText, MainPlotChoiceAndFailures) {
-  std::vector<Row> rows{row("a", 1, 1e-3, true), row("a", 2, 5e-4, true), row("a", 3, 2e-4, true),
+  std::vector<Row> rows{row("a", 1, 1e-3, true), row("a", 2, 5e-4, true),  row("a", 3, 2e-4, true),
                         row("b", 1, 1e-3, true), row("b", 2, 2e-2, false), row("c", 1, 0, true)};
   auto groups = group_rows(rows);
   ASSERT_EQ(groups.size(), 3u);

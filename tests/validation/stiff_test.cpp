@@ -44,7 +44,9 @@ TEST(Stiff, Criteria) {
 }
 
 TEST(Stiff, OneTinyCaseThroughEveryMethod) {
-  StiffCase c{"tiny", "test", "cases/stiff_box/case.toml",
+  StiffCase c{"tiny",
+              "test",
+              "cases/stiff_box/case.toml",
               {"mesh.max_tet_volume=0.05", "mesh.patch_size=0.5", "medium.value=50", "medium.albedo=0.99",
                "medium.asymmetry=0.9", "solver.rays_per_zone=300", "solver.quadrature=S4"},
               true};
@@ -79,7 +81,8 @@ TEST(Stiff, EveryRowOfTheMatrixLoads) {
   for (const auto& c : matrix()) {
     EXPECT_TRUE(names.insert(c.name).second) << "duplicate " << c.name;
     const Case k = mesh::load_stage_case(kFolder / c.case_file, c.overrides);
-    if (c.case_file == "cases/stiff_box/case.toml") k_lo = std::min(k_lo, k.medium.value), k_hi = std::max(k_hi, k.medium.value);
+    if (c.case_file == "cases/stiff_box/case.toml")
+      k_lo = std::min(k_lo, k.medium.value), k_hi = std::max(k_hi, k.medium.value);
   }
   EXPECT_LE(k_lo, 1e-5);  // the K h range, 1e-6 .. 1e4, with h ~ 0.2 m
   EXPECT_GE(k_hi, 1e4);

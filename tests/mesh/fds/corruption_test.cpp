@@ -32,7 +32,8 @@ std::string read_bytes(const std::string& path) {
 
 std::string write_temp(const std::string& name, const std::string& bytes) {
   // The pid keeps concurrent runs (ctest -j, other build folders) apart.
-  const auto path = (std::filesystem::temp_directory_path() / ("vst_fds_" + std::to_string(::getpid()) + "_" + name)).string();
+  const auto path =
+      (std::filesystem::temp_directory_path() / ("vst_fds_" + std::to_string(::getpid()) + "_" + name)).string();
   std::ofstream(path, std::ios::binary) << bytes;
   return path;
 }
@@ -86,9 +87,7 @@ void expect_clean_outcome(const Case& c, const std::string& path, std::size_t si
     EXPECT_EQ(e.where().file, path) << what << ": " << e.what();
     EXPECT_GE(e.where().byte_offset, 0) << what << ": " << e.what();
     EXPECT_LE(e.where().byte_offset, std::int64_t(size)) << what << ": " << e.what();
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << what << ": non-vst exception " << e.what();
-  }
+  } catch (const std::exception& e) { ADD_FAILURE() << what << ": non-vst exception " << e.what(); }
 }
 
 // Offsets to try: every byte of the headers, then a stride through the rest, and the end.

@@ -15,7 +15,7 @@ namespace {
 Case fds_case(const std::string& name, const std::string& extra) {
   const std::string smv = test::fds_file(name, name + ".smv");
   std::string text = "schema = 1\n[fds]\nfile = \"" + smv + "\"\nmaterial = \"wall\"\n" + extra +
-                     "\n[[material]]\nname = \"wall\"\n[[material]]\nname = \"sign\"\nluminance = 100.0\n";
+      "\n[[material]]\nname = \"wall\"\n[[material]]\nname = \"sign\"\nluminance = 100.0\n";
   return parse_case(text, "fds.toml");
 }
 

@@ -21,9 +21,7 @@ inline std::string fds_file(const std::string& case_name, const std::string& fil
 inline vst::Error expect_error(const std::function<void()>& f) {
   try {
     f();
-  } catch (const vst::Error& e) {
-    return e;
-  } catch (const std::exception& e) {
+  } catch (const vst::Error& e) { return e; } catch (const std::exception& e) {
     ADD_FAILURE() << "threw a non-vst exception: " << e.what();
     return vst::Error(ErrorCategory::Internal, e.what());
   }

@@ -83,7 +83,9 @@ TEST(FdsMedium, VisibilityFromPlot3dWithTheCap) {
       for (int i = 0; i < 10 && !found; ++i) {
         bool all_capped = !clear.field.solid[clear.field.index(i, j, k)];
         for (int d = 0; d < 8; ++d)
-          all_capped = all_capped && q.q[2][std::size_t(i + (d & 1)) + 11 * (std::size_t(j + ((d >> 1) & 1)) + 11 * std::size_t(k + (d >> 2)))] >= 30.0f;
+          all_capped = all_capped &&
+              q.q[2][std::size_t(i + (d & 1)) + 11 * (std::size_t(j + ((d >> 1) & 1)) + 11 * std::size_t(k + (d >> 2)))] >=
+                  30.0f;
         if (!all_capped) continue;
         found = true;
         EXPECT_EQ(clear.field.frames[1][clear.field.index(i, j, k)], 0.0);

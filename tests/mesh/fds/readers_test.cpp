@@ -110,9 +110,12 @@ TEST(FdsSlice, CorridorSlices) {
   EXPECT_EQ(ext.values_per_frame(), 51u * 25u);
   EXPECT_TRUE(matches_readme(range_of(ext.frames).hi, "0.8215875"));
   EXPECT_TRUE(matches_readme(range_one(ext.frames.back()).hi, "0.6713236"));
-  EXPECT_TRUE(matches_readme(range_of(read_slice_file(fds_file("corridor_100kw", "corridor_100kw_1_4.sf")).frames).hi, "4.82783e-05"));
-  EXPECT_TRUE(matches_readme(range_of(read_slice_file(fds_file("corridor_100kw", "corridor_100kw_1_5.sf")).frames).hi, "0.4200212"));
-  EXPECT_TRUE(matches_readme(range_of(read_slice_file(fds_file("corridor_100kw", "corridor_100kw_1_6.sf")).frames).lo, "7.208379"));
+  EXPECT_TRUE(matches_readme(range_of(read_slice_file(fds_file("corridor_100kw", "corridor_100kw_1_4.sf")).frames).hi,
+                             "4.82783e-05"));
+  EXPECT_TRUE(
+      matches_readme(range_of(read_slice_file(fds_file("corridor_100kw", "corridor_100kw_1_5.sf")).frames).hi, "0.4200212"));
+  EXPECT_TRUE(
+      matches_readme(range_of(read_slice_file(fds_file("corridor_100kw", "corridor_100kw_1_6.sf")).frames).lo, "7.208379"));
   const Range t = range_of(read_slice_file(fds_file("corridor_100kw", "corridor_100kw_1_7.sf")).frames);
   EXPECT_TRUE(matches_readme(t.lo, "20"));
   EXPECT_TRUE(matches_readme(t.hi, "746.9509"));
@@ -123,11 +126,13 @@ TEST(FdsSlice, CorridorSlices) {
   const char* row[] = {"2.220112e-06", "2.491782e-05", "2.247985e-05", "1.628596e-05", "1.64253e-05",
                        "1.711939e-05", "1.705313e-05", "1.444327e-05", "1.279342e-05"};
   for (int n = 0; n < 9; ++n) EXPECT_TRUE(matches_readme(soot.at(12, 6 + 5 * n, 7, 17), row[n])) << "i = " << 6 + 5 * n;
-  EXPECT_TRUE(matches_readme(range_of(read_slice_file(fds_file("corridor_100kw", "corridor_100kw_1_9.sf")).frames).hi, "0.8620327"));
+  EXPECT_TRUE(
+      matches_readme(range_of(read_slice_file(fds_file("corridor_100kw", "corridor_100kw_1_9.sf")).frames).hi, "0.8620327"));
 }
 
 TEST(FdsSlice, RadiationCaseCellValuesAndRanges) {
-  const char* files[] = {"corridor_100kw_rad_1_1.sf", "corridor_100kw_rad_1_2.sf", "corridor_100kw_rad_1_3.sf", "corridor_100kw_rad_1_4.sf"};
+  const char* files[] = {"corridor_100kw_rad_1_1.sf", "corridor_100kw_rad_1_2.sf", "corridor_100kw_rad_1_3.sf",
+                         "corridor_100kw_rad_1_4.sf"};
   const char* at_t0[] = {"20", "0.108651", "1.67501", "0"};
   const char* at_t10[] = {"43.5446", "0.150689", "2.65366", "8.52044e-06"};
   const char* at_t30[] = {"57.7472", "0.156195", "2.87437", "1.27493e-05"};
@@ -175,20 +180,22 @@ TEST(FdsSmoke3d, BoxTinySootOpacityAndDensityBytes) {
   double max_density = 0;
   for (const auto& r : rows) max_density = std::max(max_density, r.max_density);
   EXPECT_TRUE(matches_readme(max_density, "1.787175e-04"));
-  const Smoke3dDensity rho = read_smoke3d_density(fds_file("box_tiny", "box_tiny_1_1.s3dd"), fds_file("box_tiny", "box_tiny_1_1.s3d.sz"));
+  const Smoke3dDensity rho =
+      read_smoke3d_density(fds_file("box_tiny", "box_tiny_1_1.s3dd"), fds_file("box_tiny", "box_tiny_1_1.s3d.sz"));
   EXPECT_DOUBLE_EQ(rho.frames.back()[5 + 11 * (5 + 11 * 8)], 175.0 / 254.0 * rows.back().max_density);
 }
 
 TEST(FdsSmoke3d, HrrpuvAndTemperatureBytes) {
-  const std::pair<const char*, std::pair<int, const char*>> cases[] = {
-      {"box_tiny_1_2.s3d", {175, "827.758"}}, {"box_tiny_1_3.s3d", {110, "883.452"}}};
+  const std::pair<const char*, std::pair<int, const char*>> cases[] = {{"box_tiny_1_2.s3d", {175, "827.758"}},
+                                                                       {"box_tiny_1_3.s3d", {110, "883.452"}}};
   for (const auto& [file, expected] : cases) {
     const Smoke3dFile s = read_smoke3d_file(fds_file("box_tiny", file));
     int mx = 0;
     for (const auto& f : s.frames) mx = std::max(mx, int(*std::max_element(f.begin(), f.end())));
     EXPECT_EQ(mx, expected.first) << file;
     double maxval = 0;
-    for (const auto& r : read_smoke3d_sizes(fds_file("box_tiny", std::string(file) + ".sz"))) maxval = std::max(maxval, r.maxval);
+    for (const auto& r : read_smoke3d_sizes(fds_file("box_tiny", std::string(file) + ".sz")))
+      maxval = std::max(maxval, r.maxval);
     EXPECT_TRUE(matches_readme(maxval, expected.second)) << file;
   }
 }
@@ -206,7 +213,8 @@ TEST(FdsSmoke3d, CorridorBytesAndLastSizeRow) {
   EXPECT_EQ(max_byte(read_smoke3d_file(fds_file("corridor_100kw", "corridor_100kw_1_2.s3d"))), 254);
   EXPECT_EQ(max_byte(read_smoke3d_file(fds_file("corridor_100kw", "corridor_100kw_1_3.s3d"))), 183);
   double tmax = 0;
-  for (const auto& r : read_smoke3d_sizes(fds_file("corridor_100kw", "corridor_100kw_1_3.s3d.sz"))) tmax = std::max(tmax, r.maxval);
+  for (const auto& r : read_smoke3d_sizes(fds_file("corridor_100kw", "corridor_100kw_1_3.s3d.sz")))
+    tmax = std::max(tmax, r.maxval);
   EXPECT_TRUE(matches_readme(tmax, "1450.74"));
   const auto rows = read_smoke3d_sizes(fds_file("corridor_100kw", "corridor_100kw_1_1.s3d.sz"));
   ASSERT_EQ(rows.size(), 31u);
@@ -286,7 +294,8 @@ TEST(FdsBoundary, RadiationCaseWallFluxes) {
 }
 
 TEST(FdsBoundary, CellCentredIsNotImplemented) {
-  const Error e = test::expect_error([] { read_boundary_file(fds_file("corridor_100kw_rad", "corridor_100kw_rad_1_2.bf"), true); });
+  const Error e =
+      test::expect_error([] { read_boundary_file(fds_file("corridor_100kw_rad", "corridor_100kw_rad_1_2.bf"), true); });
   EXPECT_EQ(e.category(), ErrorCategory::NotImplemented);
 }
 

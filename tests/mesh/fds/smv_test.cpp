@@ -203,7 +203,8 @@ TEST(FdsSmv, MalformedKnownKeywordNamesFileAndLine) {
 }
 
 TEST(FdsSmv, ObstIndexOutsideMeshIsAnError) {
-  const auto path = edited_smv("vst_fds_bad_obst.smv", "    1    3    1    3    0    2   -3", "    1   13    1    3    0    2   -3");
+  const auto path =
+      edited_smv("vst_fds_bad_obst.smv", "    1    3    1    3    0    2   -3", "    1   13    1    3    0    2   -3");
   const Error e = expect_error([&] { read_smv(path); });
   EXPECT_EQ(e.category(), ErrorCategory::InputFile);
   EXPECT_GT(e.where().line, 0);

@@ -100,8 +100,8 @@ StructuredDomain make_structured_domain(const StructuredDomainOptions& o) {
       lo[a] = rng.integer(0, nc[a] - extent);
       hi[a] = lo[a] + extent;
     }
-    d.obstructions.push_back({{d.nodes[0][lo.x], d.nodes[1][lo.y], d.nodes[2][lo.z]},
-                              {d.nodes[0][hi.x], d.nodes[1][hi.y], d.nodes[2][hi.z]}});
+    d.obstructions.push_back(
+        {{d.nodes[0][lo.x], d.nodes[1][lo.y], d.nodes[2][lo.z]}, {d.nodes[0][hi.x], d.nodes[1][hi.y], d.nodes[2][hi.z]}});
     for (int k = lo.z; k < hi.z; ++k)
       for (int j = lo.y; j < hi.y; ++j)
         for (int i = lo.x; i < hi.x; ++i) fluid[cell(i, j, k)] = 0;
@@ -232,8 +232,7 @@ std::optional<WallHit> box_entry(const Box& b, const glm::dvec3& o, const glm::d
   WallHit hit;
   hit.t = std::max(t_near, 0.0);
   for (int a = 0; a < 3; ++a)
-    if (dir[a] != 0 && same_t(t_axis[a], t_near))
-      add_plane(hit, {a, dir[a] > 0 ? b.lo[a] : b.hi[a], dir[a] > 0 ? -1 : 1});
+    if (dir[a] != 0 && same_t(t_axis[a], t_near)) add_plane(hit, {a, dir[a] > 0 ? b.lo[a] : b.hi[a], dir[a] > 0 ? -1 : 1});
   return hit;
 }
 

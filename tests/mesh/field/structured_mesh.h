@@ -21,11 +21,11 @@ struct Box {
 
 struct StructuredDomainOptions {
   glm::ivec3 cells{8, 8, 8};
-  glm::dvec3 corner{0};       // enclosure minimum corner, m
-  glm::dvec3 size{1, 1, 1};   // enclosure extent, m
-  double width_variation = 0; // s: each cell width drawn in [1 - s, 1 + s] x the mean
-  int obstructions = 0;       // random boxes of whole cells removed from the fluid
-  double node_jitter = 0;     // interior nodes moved by up to this fraction of adjacent widths
+  glm::dvec3 corner{0};        // enclosure minimum corner, m
+  glm::dvec3 size{1, 1, 1};    // enclosure extent, m
+  double width_variation = 0;  // s: each cell width drawn in [1 - s, 1 + s] x the mean
+  int obstructions = 0;        // random boxes of whole cells removed from the fluid
+  double node_jitter = 0;      // interior nodes moved by up to this fraction of adjacent widths
   std::uint64_t seed = 1;
 };
 
@@ -40,14 +40,12 @@ struct WallPlane {
 struct StructuredDomain {
   std::array<std::vector<double>, 3> nodes;  // grid node coordinates per axis (before jitter)
   Box enclosure;
-  std::vector<Box> obstructions;             // on grid nodes, may overlap or touch walls
-  std::vector<std::int32_t> point_of_node;   // (i, j, k) -> mesh point, -1 if unused
-  std::vector<WallPlane> patch_planes;       // patch p lies in patch_planes[p]
+  std::vector<Box> obstructions;            // on grid nodes, may overlap or touch walls
+  std::vector<std::int32_t> point_of_node;  // (i, j, k) -> mesh point, -1 if unused
+  std::vector<WallPlane> patch_planes;      // patch p lies in patch_planes[p]
   TetMesh mesh;
 
-  glm::ivec3 node_dims() const {
-    return {int(nodes[0].size()), int(nodes[1].size()), int(nodes[2].size())};
-  }
+  glm::ivec3 node_dims() const { return {int(nodes[0].size()), int(nodes[1].size()), int(nodes[2].size())}; }
   std::int32_t node_point(int i, int j, int k) const;
   // True if p is in the closed fluid domain (inside the enclosure, not inside an obstruction).
   bool in_fluid(const glm::dvec3& p) const;
@@ -79,10 +77,10 @@ class Random {
 public:
   explicit Random(std::uint64_t seed) : state_(seed) {}
   std::uint64_t bits();
-  double uniform();                            // [0, 1)
+  double uniform();  // [0, 1)
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-  int integer(int lo, int hi);                 // [lo, hi]
-  glm::dvec3 direction();                      // uniform on the unit sphere
+  int integer(int lo, int hi);  // [lo, hi]
+  glm::dvec3 direction();       // uniform on the unit sphere
   glm::dvec3 point_in(const Box& b);
 
 private:

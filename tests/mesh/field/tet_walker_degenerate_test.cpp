@@ -48,8 +48,8 @@ bool strictly_interior(const StructuredDomain& d, int i, int j, int k) {
   if (i <= 0 || j <= 0 || k <= 0 || i >= n.x - 1 || j >= n.y - 1 || k >= n.z - 1) return false;
   for (int c = 0; c < 8; ++c) {
     const int di = c & 1, dj = (c >> 1) & 1, dk = (c >> 2) & 1;
-    const glm::dvec3 centre = 0.5 * (node_position(d, i - 1 + di, j - 1 + dj, k - 1 + dk) +
-                                     node_position(d, i + di, j + dj, k + dk));
+    const glm::dvec3 centre =
+        0.5 * (node_position(d, i - 1 + di, j - 1 + dj, k - 1 + dk) + node_position(d, i + di, j + dj, k + dk));
     if (!d.in_fluid(centre)) return false;
   }
   return true;

@@ -134,7 +134,7 @@ TEST(TetWalkerRandomDomains, BoundaryStartsWalkInwardToTheNextWall) {
       double u = rng.uniform(), v = rng.uniform();
       if (u + v > 1) u = 1 - u, v = 1 - v;
       const glm::dvec3 p = d.mesh.points[f[0]] + u * (d.mesh.points[f[1]] - d.mesh.points[f[0]]) +
-                           v * (d.mesh.points[f[2]] - d.mesh.points[f[0]]);
+          v * (d.mesh.points[f[2]] - d.mesh.points[f[0]]);
       const testing::WallPlane plane = d.patch_planes[std::size_t(d.mesh.boundary_face_patch[std::size_t(b)])];
       glm::dvec3 dir = rng.direction();
       if (dir[plane.axis] * plane.fluid_side < 0) dir[plane.axis] = -dir[plane.axis];
@@ -200,7 +200,7 @@ TEST(TetWalkerLocate, APointOnASharedFaceBelongsToExactlyOneTet) {
       double u = rng.uniform(0.05, 0.9), v = rng.uniform(0.05, 0.9);
       if (u + v > 0.95) u = 0.95 - u, v = 0.95 - v;
       const glm::dvec3 p = d.mesh.points[f[0]] + u * (d.mesh.points[f[1]] - d.mesh.points[f[0]]) +
-                           v * (d.mesh.points[f[2]] - d.mesh.points[f[0]]);
+          v * (d.mesh.points[f[2]] - d.mesh.points[f[0]]);
       int claims = 0;
       for (std::size_t s = 0; s < d.mesh.tets.size(); ++s) claims += w.contains(std::int32_t(s), p);
       EXPECT_EQ(claims, 1) << "face " << i << " of tet " << t;
@@ -323,12 +323,12 @@ TEST(TetWalkerThroughput, RaysPerSecondOnAHundredThousandTets) {
   std::size_t segments = 0, failures = 0;
   double sum = 0;
   for (int i = 0; i < rays; ++i) {
-    const WalkResult r = w.walk(origins[i], dirs[i], std::numeric_limits<double>::infinity(), starts[i],
-                                [&](const RaySegment& s) {
-                                  ++segments;
-                                  sum += s.t1 - s.t0;
-                                  return true;
-                                });
+    const WalkResult r =
+        w.walk(origins[i], dirs[i], std::numeric_limits<double>::infinity(), starts[i], [&](const RaySegment& s) {
+          ++segments;
+          sum += s.t1 - s.t0;
+          return true;
+        });
     failures += r.end != WalkEnd::Boundary;
     if (i % 50 == 0) {
       const double chord = testing::first_wall_hit(d, origins[i], dirs[i], true).t;
@@ -341,10 +341,11 @@ TEST(TetWalkerThroughput, RaysPerSecondOnAHundredThousandTets) {
   EXPECT_EQ(failures, 0u);
   EXPECT_EQ(w.recoveries(), 0u);
   EXPECT_GT(sum, 0);
-  std::printf("[ throughput ] %zu tets, walker build %.3f s, %.1f tets/bucket; locate %.0f points/s; "
-              "walk %.0f rays/s, %.3g tets/s (%.1f tets/ray), one thread\n",
-              d.mesh.tets.size(), build_s, w.mean_tets_per_bucket(), rays / locate_s, rays / walk_s,
-              double(segments) / walk_s, double(segments) / rays);
+  std::printf(
+      "[ throughput ] %zu tets, walker build %.3f s, %.1f tets/bucket; locate %.0f points/s; "
+      "walk %.0f rays/s, %.3g tets/s (%.1f tets/ray), one thread\n",
+      d.mesh.tets.size(), build_s, w.mean_tets_per_bucket(), rays / locate_s, rays / walk_s, double(segments) / walk_s,
+      double(segments) / rays);
 }
 
 }  // namespace

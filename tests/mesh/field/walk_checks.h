@@ -13,8 +13,8 @@ namespace vst::mesh::testing {
 
 struct WalkStats {
   std::size_t rays = 0, segments = 0, grazing_rays = 0;
-  double max_chord_rel_error = 0;   // |sum of segment lengths - chord| / max(chord, floor)
-  double max_chord_abs_error = 0;   // m
+  double max_chord_rel_error = 0;  // |sum of segment lengths - chord| / max(chord, floor)
+  double max_chord_abs_error = 0;  // m
   std::uint64_t recoveries = 0;
   std::string summary() const;
 };

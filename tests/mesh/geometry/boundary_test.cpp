@@ -59,8 +59,8 @@ TEST(Boundary, OneBox) {
       ++edges;
     }
   // CGAL splits edges above 4/3 of the target; relaxation afterwards stretches a few a little.
-  std::printf("one box: %zu triangles, mean edge %.3f m, longest %.3f m (target 0.25)\n", b.triangles.size(),
-              sum / edges, longest);
+  std::printf("one box: %zu triangles, mean edge %.3f m, longest %.3f m (target 0.25)\n", b.triangles.size(), sum / edges,
+              longest);
   EXPECT_LE(longest, 1.5 * 0.25);
   EXPECT_NEAR(sum / edges, 0.25, 0.05);
 }

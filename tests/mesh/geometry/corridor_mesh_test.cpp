@@ -35,12 +35,13 @@ TEST_P(CorridorMesh, MeshesWithExactVolumeAndSign) {
   s.boundary_area_exact = b.exact_area;
   fill_mesh_statistics(m, s);
   auto seconds = [](auto a, auto z) { return std::chrono::duration<double>(z - a).count(); };
-  std::printf("corridor patch_size %.2f m, max_tet_volume %.3f m^3: %zu tets, %zu points, %zu boundary faces, "
-              "%zu patches, dihedral %.1f..%.1f deg, max radius-edge %.2f, volume error %.1e, area error %.1e, "
-              "time %.3f s (boundary %.3f, tetgen %.3f, patches %.3f)\n",
-              r.patch_size, r.max_tet_volume, s.num_tets, s.num_points, s.num_boundary_faces, s.num_patches,
-              s.min_dihedral_deg, s.max_dihedral_deg, s.max_radius_edge_ratio, s.volume_rel_error, s.area_rel_error,
-              seconds(t0, t3), seconds(t0, t1), seconds(t1, t2), seconds(t2, t3));
+  std::printf(
+      "corridor patch_size %.2f m, max_tet_volume %.3f m^3: %zu tets, %zu points, %zu boundary faces, "
+      "%zu patches, dihedral %.1f..%.1f deg, max radius-edge %.2f, volume error %.1e, area error %.1e, "
+      "time %.3f s (boundary %.3f, tetgen %.3f, patches %.3f)\n",
+      r.patch_size, r.max_tet_volume, s.num_tets, s.num_points, s.num_boundary_faces, s.num_patches, s.min_dihedral_deg,
+      s.max_dihedral_deg, s.max_radius_edge_ratio, s.volume_rel_error, s.area_rel_error, seconds(t0, t3), seconds(t0, t1),
+      seconds(t1, t2), seconds(t2, t3));
 
   EXPECT_NO_THROW(validate_topology(m));
   test::expect_relative_near(b.exact_volume, test::kCorridorVolume, 1e-12, "exact volume");
@@ -58,8 +59,7 @@ TEST_P(CorridorMesh, MeshesWithExactVolumeAndSign) {
   EXPECT_LT(double(s.num_patches), 1.6 * ideal);
 }
 
-INSTANTIATE_TEST_SUITE_P(TwoResolutions, CorridorMesh,
-                         ::testing::Values(Resolution{0.5, 0.05}, Resolution{0.25, 0.005}),
+INSTANTIATE_TEST_SUITE_P(TwoResolutions, CorridorMesh, ::testing::Values(Resolution{0.5, 0.05}, Resolution{0.25, 0.005}),
                          [](const auto& info) { return info.index == 0 ? std::string("coarse") : std::string("fine"); });
 
 }  // namespace

@@ -110,7 +110,8 @@ inline void expect_closed_and_oriented(const std::vector<std::array<std::int32_t
 
 inline void expect_relative_near(double actual, double expected, double tolerance, const std::string& what) {
   EXPECT_LE(std::abs(actual - expected), tolerance * std::abs(expected))
-      << what << ": " << actual << " vs " << expected << " (relative error " << std::abs(actual - expected) / std::abs(expected) << ")";
+      << what << ": " << actual << " vs " << expected << " (relative error "
+      << std::abs(actual - expected) / std::abs(expected) << ")";
 }
 
 // Area of the boundary triangles of one material (by name).
@@ -130,9 +131,7 @@ template <class F>
 std::pair<ErrorCategory, std::string> error_of(F&& f) {
   try {
     f();
-  } catch (const Error& e) {
-    return {e.category(), e.what()};
-  }
+  } catch (const Error& e) { return {e.category(), e.what()}; }
   ADD_FAILURE() << "expected a vst::Error";
   return {ErrorCategory::Internal, ""};
 }

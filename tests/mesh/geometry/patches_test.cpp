@@ -57,8 +57,8 @@ TEST(Patches, BoxWallsCutNearPatchSize) {
   const double cell = 0.25;
   double lo = 1e300, hi = 0;
   for (const Patch& p : m.patches) lo = std::min(lo, p.area), hi = std::max(hi, p.area);
-  std::printf("box patches: %zu (ideal %g), area / patch_size^2 in [%.2f, %.2f]\n", m.patches.size(), area / cell,
-              lo / cell, hi / cell);
+  std::printf("box patches: %zu (ideal %g), area / patch_size^2 in [%.2f, %.2f]\n", m.patches.size(), area / cell, lo / cell,
+              hi / cell);
   EXPECT_NEAR(double(m.patches.size()), area / cell, 0.1 * area / cell);
   EXPECT_GT(lo, 0.6 * cell);
   EXPECT_LT(hi, 1.5 * cell);
@@ -81,7 +81,6 @@ TEST(Patches, CorridorRegionsAndMaterialsHaveTheirOwnPatches) {
     } else {
       EXPECT_NE(p.material, c.material_index("exit"));
     }
-
   }
   EXPECT_GE(exit_patches, 1);
   EXPECT_NEAR(exit_area, 0.5 * 0.2, 1e-13);
@@ -94,11 +93,10 @@ TEST(Patches, CorridorRegionsAndMaterialsHaveTheirOwnPatches) {
     }
   // Each face's patch has the face's material: faces on the cabinet are wood.
   for (std::size_t f = 0; f < m.boundary_faces.size(); ++f) {
-    const glm::dvec3 centre = (m.points[m.boundary_faces[f][0]] + m.points[m.boundary_faces[f][1]] + m.points[m.boundary_faces[f][2]]) / 3.0;
+    const glm::dvec3 centre =
+        (m.points[m.boundary_faces[f][0]] + m.points[m.boundary_faces[f][1]] + m.points[m.boundary_faces[f][2]]) / 3.0;
     const bool on_cabinet_top = std::abs(centre.z - 1.0) < 1e-12 && centre.x > 3.6 && centre.x < 4.0 && centre.y < 0.4;
-    if (on_cabinet_top) {
-      EXPECT_EQ(m.patches[m.boundary_face_patch[f]].material, c.material_index("wood"));
-    }
+    if (on_cabinet_top) { EXPECT_EQ(m.patches[m.boundary_face_patch[f]].material, c.material_index("wood")); }
   }
 }
 

@@ -24,14 +24,17 @@ namespace fs = std::filesystem;
 using test::error_of;
 
 TEST(IsolatedCall, ReturnsTheChildsBytes) {
-  const std::vector<char> bytes = call_isolated([] { return std::vector<char>{'o', 'k', '\0', 'x'}; }, ErrorCategory::Geometry, "test");
+  const std::vector<char> bytes = call_isolated(
+      [] {
+        return std::vector<char>{'o', 'k', '\0', 'x'};
+      },
+      ErrorCategory::Geometry, "test");
   EXPECT_EQ(bytes, (std::vector<char>{'o', 'k', '\0', 'x'}));
 }
 
 TEST(IsolatedCall, AnAbortBecomesAnError) {
-  const auto [category, message] = error_of([] {
-    call_isolated([]() -> std::vector<char> { std::abort(); }, ErrorCategory::Geometry, "the library");
-  });
+  const auto [category, message] =
+      error_of([] { call_isolated([]() -> std::vector<char> { std::abort(); }, ErrorCategory::Geometry, "the library"); });
   EXPECT_EQ(category, ErrorCategory::Geometry);
   EXPECT_NE(message.find("the library crashed"), std::string::npos) << message;
   EXPECT_NE(message.find("assertion"), std::string::npos) << message;
@@ -39,7 +42,12 @@ TEST(IsolatedCall, AnAbortBecomesAnError) {
 
 TEST(IsolatedCall, ASegfaultBecomesAnError) {
   const auto [category, message] = error_of([] {
-    call_isolated([]() -> std::vector<char> { std::raise(SIGSEGV); return {}; }, ErrorCategory::Numerical, "the solver");
+    call_isolated(
+        []() -> std::vector<char> {
+          std::raise(SIGSEGV);
+          return {};
+        },
+        ErrorCategory::Numerical, "the solver");
   });
   EXPECT_EQ(category, ErrorCategory::Numerical);
 #if defined(__SANITIZE_ADDRESS__)
@@ -54,8 +62,11 @@ TEST(IsolatedCall, ASegfaultBecomesAnError) {
 
 TEST(IsolatedCall, AVstErrorKeepsCategoryAndLocation) {
   try {
-    call_isolated([]() -> std::vector<char> { throw Error(ErrorCategory::CaseFile, "bad value", SourceLocation("case.toml", 7, 0, "mesh.x")); },
-                  ErrorCategory::Geometry, "test");
+    call_isolated(
+        []() -> std::vector<char> {
+          throw Error(ErrorCategory::CaseFile, "bad value", SourceLocation("case.toml", 7, 0, "mesh.x"));
+        },
+        ErrorCategory::Geometry, "test");
     ADD_FAILURE() << "expected a vst::Error";
   } catch (const Error& e) {
     EXPECT_EQ(e.category(), ErrorCategory::CaseFile);
@@ -99,7 +110,8 @@ fs::path write_prism(const fs::path& dir, int n, double z0, double z1) {
   s.precision(17);
   for (const double z : {z0, z1})
     for (int k = 0; k < n; ++k)
-      s << "v " << 0.5 * std::cos(2 * std::numbers::pi * k / n) << ' ' << 0.5 * std::sin(2 * std::numbers::pi * k / n) << ' ' << z << '\n';
+      s << "v " << 0.5 * std::cos(2 * std::numbers::pi * k / n) << ' ' << 0.5 * std::sin(2 * std::numbers::pi * k / n) << ' '
+        << z << '\n';
   s << "v 0 0 " << z0 << "\nv 0 0 " << z1 << '\n';
   const int lo = 1, hi = n + 1, cb = 2 * n + 1, ct = 2 * n + 2;
   for (int k = 0; k < n; ++k) {
@@ -196,12 +208,14 @@ TEST_F(PrismEnclosure, A64GonColumnMeshes) {
     const int n = 64;
     for (const double z : {0.0, 3.0})
       for (int k = 0; k < n; ++k)
-        s << "v " << 3 + 0.3 * std::cos(2 * std::numbers::pi * k / n) << ' ' << 2 + 0.3 * std::sin(2 * std::numbers::pi * k / n) << ' ' << z << '\n';
+        s << "v " << 3 + 0.3 * std::cos(2 * std::numbers::pi * k / n) << ' '
+          << 2 + 0.3 * std::sin(2 * std::numbers::pi * k / n) << ' ' << z << '\n';
     for (int k = 0; k < n; ++k) {
       const int a = 1 + k, b = 1 + (k + 1) % n;
       s << "f " << a << ' ' << b << ' ' << b + n << "\nf " << a << ' ' << b + n << ' ' << a + n << '\n';
     }
-    for (int k = 1; k < n - 1; ++k) s << "f 1 " << k + 2 << ' ' << k + 1 << "\nf " << 1 + n << ' ' << k + 1 + n << ' ' << k + 2 + n << '\n';
+    for (int k = 1; k < n - 1; ++k)
+      s << "f 1 " << k + 2 << ' ' << k + 1 << "\nf " << 1 + n << ' ' << k + 1 + n << ' ' << k + 2 + n << '\n';
   }
   GeometryFile g;
   g.name = "column";

@@ -57,7 +57,8 @@ protected:
   static std::string ply(const std::vector<glm::dvec3>& p, const std::vector<std::array<int, 3>>& t) {
     std::ostringstream s;
     s.precision(17);
-    s << "ply\nformat ascii 1.0\nelement vertex " << p.size() << "\nproperty double x\nproperty double y\nproperty double z\n"
+    s << "ply\nformat ascii 1.0\nelement vertex " << p.size()
+      << "\nproperty double x\nproperty double y\nproperty double z\n"
       << "element face " << t.size() << "\nproperty list uchar int vertex_indices\nend_header\n";
     for (const auto& v : p) s << v.x << ' ' << v.y << ' ' << v.z << '\n';
     for (const auto& f : t) s << "3 " << f[0] << ' ' << f[1] << ' ' << f[2] << '\n';
@@ -115,8 +116,8 @@ std::vector<std::array<int, 3>> reversed(std::vector<std::array<int, 3>> t) {
 
 TEST_F(TriangleMeshFile, EveryFormatReadsAClosedCube) {
   const std::vector<std::pair<std::string, std::string>> files = {
-      {"cube.obj", obj(kCubePoints, kCubeTriangles)}, {"cube.off", off(kCubePoints, kCubeTriangles)},
-      {"cube.ply", ply(kCubePoints, kCubeTriangles)}, {"cube.stl", stl(kCubePoints, kCubeTriangles)},
+      {"cube.obj", obj(kCubePoints, kCubeTriangles)},          {"cube.off", off(kCubePoints, kCubeTriangles)},
+      {"cube.ply", ply(kCubePoints, kCubeTriangles)},          {"cube.stl", stl(kCubePoints, kCubeTriangles)},
       {"binary.stl", binary_stl(kCubePoints, kCubeTriangles)}, {"CUBE.OBJ", obj(kCubePoints, kCubeTriangles)}};
   for (const auto& [name, text] : files) {
     std::vector<glm::dvec3> points;
@@ -137,9 +138,10 @@ TEST_F(TriangleMeshFile, AsciiCoordinatesKeepDoublePrecision) {
   // OpenMesh parses coordinates as float; the reader restores the file's doubles.
   std::vector<glm::dvec3> p = kTetPoints;
   for (auto& v : p) v = 0.1 * v + glm::dvec3(0.3, 0.7, 0.11);
-  const std::vector<std::pair<std::string, std::string>> files = {
-      {"tet.obj", obj(p, kTetTriangles)}, {"tet.off", off(p, kTetTriangles)},
-      {"tet.ply", ply(p, kTetTriangles)}, {"tet.stl", stl(p, kTetTriangles)}};
+  const std::vector<std::pair<std::string, std::string>> files = {{"tet.obj", obj(p, kTetTriangles)},
+                                                                  {"tet.off", off(p, kTetTriangles)},
+                                                                  {"tet.ply", ply(p, kTetTriangles)},
+                                                                  {"tet.stl", stl(p, kTetTriangles)}};
   for (const auto& [name, text] : files) {
     std::vector<glm::dvec3> points;
     std::vector<std::array<std::int32_t, 3>> triangles;
@@ -227,52 +229,65 @@ TEST_F(TriangleMeshFile, BrokenFilesAreRejectedNamingTheFile) {
   expect_rejected(geometry(write("open.stl", stl(kCubePoints, open))), ErrorCategory::InputFile, "not closed");
   expect_rejected(geometry(dir_ / "missing.obj"), ErrorCategory::InputFile, "not found");
   expect_rejected(geometry(write("cube.3ds", "3ds")), ErrorCategory::InputFile, "unsupported");
-  expect_rejected(geometry(write("garbage.ply", "ply\nthis is not a ply file\n")), ErrorCategory::InputFile, "not a PLY header keyword");  // checked before OpenMesh
+  expect_rejected(geometry(write("garbage.ply", "ply\nthis is not a ply file\n")), ErrorCategory::InputFile,
+                  "not a PLY header keyword");  // checked before OpenMesh
   // A list property whose type is garbage (OpenMesh spun and allocated 2 GB on it: fuzzing).
-  expect_rejected(geometry(write("bad_list_type.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-                                                      "property float z\nelement face 1\nproperty list uchar i\xff\x89nt vertex_indices\n"
-                                                      "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")),
+  expect_rejected(geometry(write("bad_list_type.ply",
+                                 "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                                 "property float z\nelement face 1\nproperty list uchar i\xff\x89nt vertex_indices\n"
+                                 "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")),
                   ErrorCategory::InputFile, "malformed property");
   // ASCII PLY bodies: a list count of "-3" (OpenMesh read it as 4294967293 and looped for ever:
   // fuzzing), an index outside the vertex list, a word for a number, a file cut short.
-  const std::string ply_head = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-                               "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
-                               "0 0 0\n1 0 0\n0 1 0\n";
+  const std::string ply_head =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+      "0 0 0\n1 0 0\n0 1 0\n";
   expect_rejected(geometry(write("negative_count.ply", ply_head + "-3 0 1 2\n")), ErrorCategory::InputFile,
                   "face 0 property vertex_indices (list count): '-3' is not a uchar value");
-  expect_rejected(geometry(write("index_outside.ply", ply_head + "3 0 1 3\n")), ErrorCategory::InputFile, "vertex index 3 outside 0..2");
-  expect_rejected(geometry(write("word.ply", ply_head + "3 0 one 2\n")), ErrorCategory::InputFile, "'one' is not a int value");
+  expect_rejected(geometry(write("index_outside.ply", ply_head + "3 0 1 3\n")), ErrorCategory::InputFile,
+                  "vertex index 3 outside 0..2");
+  expect_rejected(geometry(write("word.ply", ply_head + "3 0 one 2\n")), ErrorCategory::InputFile,
+                  "'one' is not a int value");
   expect_rejected(geometry(write("cut.ply", ply_head + "3 0 1\n")), ErrorCategory::InputFile, "ends inside face 0");
-  expect_rejected(geometry(write("huge_count.ply", ply_head + "200 0 1 2\n")), ErrorCategory::InputFile, "is not one the file could hold");
+  expect_rejected(geometry(write("huge_count.ply", ply_head + "200 0 1 2\n")), ErrorCategory::InputFile,
+                  "is not one the file could hold");
   // OBJ faces: a corner without a vertex index made OpenMesh assert and abort (fuzzing).
   const std::string obj_head = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
   expect_rejected(geometry(write("corner.obj", obj_head + "f /8 1 2\n")), ErrorCategory::InputFile,
                   "OBJ line 4: face corner '/8' does not start with a vertex index");
-  expect_rejected(geometry(write("index.obj", obj_head + "f 1 2 4\n")), ErrorCategory::InputFile, "vertex index 4 names no vertex");
-  expect_rejected(geometry(write("zero.obj", obj_head + "f 0 1 2\n")), ErrorCategory::InputFile, "vertex index 0 names no vertex");
+  expect_rejected(geometry(write("index.obj", obj_head + "f 1 2 4\n")), ErrorCategory::InputFile,
+                  "vertex index 4 names no vertex");
+  expect_rejected(geometry(write("zero.obj", obj_head + "f 0 1 2\n")), ErrorCategory::InputFile,
+                  "vertex index 0 names no vertex");
   expect_rejected(geometry(write("lowest.obj", obj_head + "f -9223372036854775808 1 2\n")), ErrorCategory::InputFile,
                   "names no vertex");  // the lowest long long: no negation, no overflow
-  expect_rejected(geometry(write("two.obj", obj_head + "f 1 2 # a comment\n")), ErrorCategory::InputFile, "at least 3 corners");
+  expect_rejected(geometry(write("two.obj", obj_head + "f 1 2 # a comment\n")), ErrorCategory::InputFile,
+                  "at least 3 corners");
   // Relative indices and texture/normal references pass on to the topology checks.
   expect_rejected(geometry(write("relative.obj", obj_head + "f -3/1/1 -2//2 -1\n")), ErrorCategory::InputFile, "closed");
   // Binary bodies: a list count of -3 or 2e9 (OpenMesh looped on both), a cut file.
   auto binary_ply = [](std::int32_t count, bool cut) {
-    std::string b = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-                    "property float z\nelement face 1\nproperty list int int vertex_indices\nend_header\n";
+    std::string b =
+        "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+        "property float z\nelement face 1\nproperty list int int vertex_indices\nend_header\n";
     const float xyz[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
     const std::int32_t face[4] = {count, 0, 1, 2};
     b.append(reinterpret_cast<const char*>(xyz), sizeof xyz);  // the test machines are little-endian
     b.append(reinterpret_cast<const char*>(face), cut ? sizeof face - 4 : sizeof face);
     return b;
   };
-  expect_rejected(geometry(write("binary_negative.ply", binary_ply(-3, false))), ErrorCategory::InputFile, "list count -3 is not one");
-  expect_rejected(geometry(write("binary_huge.ply", binary_ply(2000000000, false))), ErrorCategory::InputFile, "list count 2e+09 is not one");
+  expect_rejected(geometry(write("binary_negative.ply", binary_ply(-3, false))), ErrorCategory::InputFile,
+                  "list count -3 is not one");
+  expect_rejected(geometry(write("binary_huge.ply", binary_ply(2000000000, false))), ErrorCategory::InputFile,
+                  "list count 2e+09 is not one");
   expect_rejected(geometry(write("binary_cut.ply", binary_ply(3, true))), ErrorCategory::InputFile, "ends inside face 0");
   // A well-formed binary body passes to the topology checks (one triangle is not closed).
   expect_rejected(geometry(write("binary_open.ply", binary_ply(3, false))), ErrorCategory::InputFile, "closed");
   // A cube of quads.
-  const std::string quads = "OFF\n8 6 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n0 0 1\n1 0 1\n0 1 1\n1 1 1\n"
-                            "4 0 2 3 1\n4 4 5 7 6\n4 0 1 5 4\n4 2 6 7 3\n4 0 4 6 2\n4 1 3 7 5\n";
+  const std::string quads =
+      "OFF\n8 6 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n0 0 1\n1 0 1\n0 1 1\n1 1 1\n"
+      "4 0 2 3 1\n4 4 5 7 6\n4 0 1 5 4\n4 2 6 7 3\n4 0 4 6 2\n4 1 3 7 5\n";
   expect_rejected(geometry(write("quads.off", quads)), ErrorCategory::InputFile, "not a triangle mesh");
   // Two faces of the cube turned the wrong way.
   auto flipped = kCubeTriangles;

@@ -14,7 +14,7 @@ namespace {
 
 GridField sample_grid(bool with_solid) {
   GridField g;
-  g.x = {0.0, 0.1, 0.25, 0.45, 0.7};     // stretched
+  g.x = {0.0, 0.1, 0.25, 0.45, 0.7};  // stretched
   g.y = {-0.6, -0.2, 0.6};
   g.z = {0.0, 1.0 / 3, 0.8, 1.2};
   g.times = {0.0, 7.5, 15.0};
@@ -160,14 +160,38 @@ TEST(GridFile, BadFilesAreInputErrorsNamingTheProblem) {
 
   check([](hid_t f) { H5Ldelete(f, "/frames", H5P_DEFAULT); }, "missing dataset '/frames'");
   check([](hid_t f) { H5Ldelete(f, "/times", H5P_DEFAULT); }, "missing dataset '/times'");
-  check([&](hid_t f) { replace_dataset(f, "/frames", H5T_NATIVE_DOUBLE, {T, nz, ny * nx}, flat.data()); }, "'/frames' must be a 4-D array");
-  check([&](hid_t f) { replace_dataset(f, "/frames", H5T_NATIVE_DOUBLE, {T, nx, ny, nz}, flat.data()); }, "expected (times, nz, ny, nx) = (3, 3, 2, 4)");
-  check([&](hid_t f) { replace_dataset(f, "/frames", H5T_NATIVE_DOUBLE, {T, nz, ny, nx}, nan_frames.data()); }, "non-finite value");
-  check([&](hid_t f) { replace_dataset(f, "/frames", H5T_NATIVE_DOUBLE, {T, nz, ny, nx}, negative.data()); }, "negative value");
+  check(
+      [&](hid_t f) {
+        replace_dataset(f, "/frames", H5T_NATIVE_DOUBLE, {T, nz, ny * nx}, flat.data());
+      },
+      "'/frames' must be a 4-D array");
+  check(
+      [&](hid_t f) {
+        replace_dataset(f, "/frames", H5T_NATIVE_DOUBLE, {T, nx, ny, nz}, flat.data());
+      },
+      "expected (times, nz, ny, nx) = (3, 3, 2, 4)");
+  check(
+      [&](hid_t f) {
+        replace_dataset(f, "/frames", H5T_NATIVE_DOUBLE, {T, nz, ny, nx}, nan_frames.data());
+      },
+      "non-finite value");
+  check(
+      [&](hid_t f) {
+        replace_dataset(f, "/frames", H5T_NATIVE_DOUBLE, {T, nz, ny, nx}, negative.data());
+      },
+      "negative value");
   check([&](hid_t f) { replace_dataset(f, "/x", H5T_NATIVE_DOUBLE, {5}, x_decreasing.data()); }, "not strictly increasing");
   check([&](hid_t f) { replace_dataset(f, "/x", H5T_NATIVE_INT, {5}, x_int); }, "'/x' must hold floating-point");
-  check([&](hid_t f) { replace_dataset(f, "/solid", H5T_NATIVE_UINT8, {nz, ny, nx}, mask.data()); }, "'/solid' must hold 0 or 1");
-  check([&](hid_t f) { replace_dataset(f, "/solid", H5T_NATIVE_UINT8, {nz, ny * nx}, mask.data()); }, "'/solid' must be a 3-D array");
+  check(
+      [&](hid_t f) {
+        replace_dataset(f, "/solid", H5T_NATIVE_UINT8, {nz, ny, nx}, mask.data());
+      },
+      "'/solid' must hold 0 or 1");
+  check(
+      [&](hid_t f) {
+        replace_dataset(f, "/solid", H5T_NATIVE_UINT8, {nz, ny * nx}, mask.data());
+      },
+      "'/solid' must be a 3-D array");
   check([](hid_t f) { H5Adelete(f, "quantity"); }, "missing attribute 'quantity'");
   check([](hid_t f) { set_vlen_quantity(f, "smoke"); }, "'smoke'");
 

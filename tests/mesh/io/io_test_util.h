@@ -23,7 +23,8 @@ class ScratchFolder {
 public:
   ScratchFolder() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() / ("vst_io_test_" + std::to_string(::getpid()) + "_" + info->test_suite_name() + "_" + info->name());
+    path_ = fs::temp_directory_path() /
+        ("vst_io_test_" + std::to_string(::getpid()) + "_" + info->test_suite_name() + "_" + info->name());
     fs::remove_all(path_);
     fs::create_directories(path_);
   }
@@ -75,9 +76,7 @@ inline void edit_copy(const fs::path& source, const fs::path& copy, const std::f
 // Replaces dataset `name` with a new one of the given type, shape and raw contents.
 inline void replace_dataset(hid_t file, const std::string& name, hid_t type, const std::vector<hsize_t>& dims,
                             const void* data) {
-  if (H5Lexists(file, name.c_str(), H5P_DEFAULT) > 0) {
-    ASSERT_GE(H5Ldelete(file, name.c_str(), H5P_DEFAULT), 0);
-  }
+  if (H5Lexists(file, name.c_str(), H5P_DEFAULT) > 0) { ASSERT_GE(H5Ldelete(file, name.c_str(), H5P_DEFAULT), 0); }
   const hid_t space = H5Screate_simple(int(dims.size()), dims.data(), nullptr);
   const hid_t ds = H5Dcreate2(file, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   ASSERT_GE(ds, 0);
@@ -120,9 +119,7 @@ inline void expect_input_error(const std::function<void()>& read, const fs::path
     EXPECT_EQ(e.category(), vst::ErrorCategory::InputFile) << e.what();
     EXPECT_EQ(e.where().file, file.string()) << e.what();
     EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << "message: " << e.what() << "\nexpected: " << needle;
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "wrong exception type for " << file << ": " << e.what();
-  }
+  } catch (const std::exception& e) { ADD_FAILURE() << "wrong exception type for " << file << ": " << e.what(); }
 }
 
 // Truncations of a good file at several offsets, each of which must be refused cleanly.

@@ -89,11 +89,11 @@ MeshFile sample_file() {
   f.stats.num_boundary_faces = 12;
   f.stats.num_patches = 6;
   double v = 0.1;
-  for (double* field : {&f.stats.fluid_volume_exact, &f.stats.tet_volume_sum, &f.stats.volume_rel_error,
-                        &f.stats.boundary_area_exact, &f.stats.boundary_area_sum, &f.stats.area_rel_error,
-                        &f.stats.min_dihedral_deg, &f.stats.max_dihedral_deg, &f.stats.max_radius_edge_ratio,
-                        &f.stats.min_tet_volume, &f.stats.max_tet_volume, &f.stats.seconds_geometry,
-                        &f.stats.seconds_tetgen, &f.stats.seconds_medium, &f.stats.seconds_total})
+  for (double* field :
+       {&f.stats.fluid_volume_exact, &f.stats.tet_volume_sum, &f.stats.volume_rel_error, &f.stats.boundary_area_exact,
+        &f.stats.boundary_area_sum, &f.stats.area_rel_error, &f.stats.min_dihedral_deg, &f.stats.max_dihedral_deg,
+        &f.stats.max_radius_edge_ratio, &f.stats.min_tet_volume, &f.stats.max_tet_volume, &f.stats.seconds_geometry,
+        &f.stats.seconds_tetgen, &f.stats.seconds_medium, &f.stats.seconds_total})
     *field = (v *= 1.7) / 3;  // distinct, non-representable-in-decimal values
   f.provenance["case_sha256"] = "9f86d081884c7d659a2feaa0c55ad015a3bf4f1b2b0b822cd15d6c15b0f00a08";
   f.provenance["left_out"] = "albedo 0 -> no scattering iterations; no sharp light sources -> no direct split";
@@ -216,7 +216,8 @@ TEST(MeshFile, XdmfDescribesTheDatasetsOfTheH5File) {
   // Frame times are written so that they parse back to the same doubles.
   const std::regex time_re("<Time Value=\"([^\"]+)\"/>");
   std::vector<double> times;
-  for (std::sregex_iterator it(xdmf.begin(), xdmf.end(), time_re), end; it != end; ++it) times.push_back(std::stod((*it)[1]));
+  for (std::sregex_iterator it(xdmf.begin(), xdmf.end(), time_re), end; it != end; ++it)
+    times.push_back(std::stod((*it)[1]));
   EXPECT_EQ(times, m.medium_times);
   // Every heavy data item names a dataset of mesh.h5 (by relative path) with the declared shape.
   const std::regex item_re("<DataItem Dimensions=\"([^\"]+)\"[^>]*Format=\"HDF\">([^:<]+):([^<]+)</DataItem>");
@@ -311,27 +312,42 @@ TEST(MeshFile, DamagedContentsNameTheDataset) {
   std::vector<double> frame = m.medium_frames[1];
   frame[2] = NAN;
   std::vector<std::int32_t> neighbors(4 * m.mesh.tets.size(), 0);
-  neighbors[3] = -13;  // boundary face 12 of 12
+  neighbors[3] = -13;                                                  // boundary face 12 of 12
   std::vector<std::int32_t> patches(m.mesh.boundary_faces.size(), 6);  // patch 6 of 6
   check([](hid_t f) { H5Ldelete(f, "/neighbors", H5P_DEFAULT); }, "missing dataset '/neighbors'");
   check([](hid_t f) { H5Ldelete(f, "/medium/frame_0002", H5P_DEFAULT); }, "'/medium/frame_0002'");
   check([](hid_t f) { H5Ldelete(f, "/boundary", H5P_DEFAULT); }, "'/boundary/faces'");
   check([&](hid_t f) { replace_dataset(f, "/tets", H5T_NATIVE_INT32, {6, 3}, three_columns); }, "'/tets' has shape (6, 3)");
-  check([&](hid_t f) { replace_dataset(f, "/points", H5T_NATIVE_INT32, {8, 3}, points_as_ints); }, "'/points' must hold floating-point");
+  check(
+      [&](hid_t f) {
+        replace_dataset(f, "/points", H5T_NATIVE_INT32, {8, 3}, points_as_ints);
+      },
+      "'/points' must hold floating-point");
   check([&](hid_t f) { replace_dataset(f, "/tets", H5T_NATIVE_INT32, {6, 4}, tets.data()); }, "'/tets' row 1");
-  check([&](hid_t f) { replace_dataset(f, "/neighbors", H5T_NATIVE_INT32, {6, 4}, neighbors.data()); }, "'/neighbors' row 0");
-  check([&](hid_t f) { replace_dataset(f, "/boundary/patch", H5T_NATIVE_INT32, {12}, patches.data()); }, "'/boundary/patch'");
-  check([&](hid_t f) { replace_dataset(f, "/medium/frame_0001", H5T_NATIVE_DOUBLE, {6}, frame.data()); }, "'/medium/frame_0001' tet 2");
-  check([&](hid_t f) { replace_dataset(f, "/medium/frame_0001", H5T_NATIVE_DOUBLE, {5}, frame.data()); }, "'/medium/frame_0001' has shape (5)");
-  check([](hid_t f) { H5Adelete_by_name(f, "/statistics", "min_dihedral_deg", H5P_DEFAULT); }, "'min_dihedral_deg' of '/statistics'");
-  check([](hid_t f) {
-    const std::int64_t v = 99;
-    H5Adelete(f, "format_version");
-    const hid_t s = H5Screate(H5S_SCALAR), a = H5Acreate2(f, "format_version", H5T_STD_I64LE, s, H5P_DEFAULT, H5P_DEFAULT);
-    H5Awrite(a, H5T_NATIVE_INT64, &v);
-    H5Aclose(a);
-    H5Sclose(s);
-  }, "format version 99");
+  check(
+      [&](hid_t f) {
+        replace_dataset(f, "/neighbors", H5T_NATIVE_INT32, {6, 4}, neighbors.data());
+      },
+      "'/neighbors' row 0");
+  check([&](hid_t f) { replace_dataset(f, "/boundary/patch", H5T_NATIVE_INT32, {12}, patches.data()); },
+        "'/boundary/patch'");
+  check([&](hid_t f) { replace_dataset(f, "/medium/frame_0001", H5T_NATIVE_DOUBLE, {6}, frame.data()); },
+        "'/medium/frame_0001' tet 2");
+  check([&](hid_t f) { replace_dataset(f, "/medium/frame_0001", H5T_NATIVE_DOUBLE, {5}, frame.data()); },
+        "'/medium/frame_0001' has shape (5)");
+  check([](hid_t f) { H5Adelete_by_name(f, "/statistics", "min_dihedral_deg", H5P_DEFAULT); },
+        "'min_dihedral_deg' of '/statistics'");
+  check(
+      [](hid_t f) {
+        const std::int64_t v = 99;
+        H5Adelete(f, "format_version");
+        const hid_t s = H5Screate(H5S_SCALAR),
+                    a = H5Acreate2(f, "format_version", H5T_STD_I64LE, s, H5P_DEFAULT, H5P_DEFAULT);
+        H5Awrite(a, H5T_NATIVE_INT64, &v);
+        H5Aclose(a);
+        H5Sclose(s);
+      },
+      "format version 99");
 }
 
 TEST(MeshFile, DamagedNumbersFailTheirChecksum) {

@@ -147,7 +147,8 @@ TEST(TetBoxOverlap, BoxContainingTetGivesTetVolume) {
     EXPECT_NEAR(overlap(t, dvec3(-1), dvec3(2)), v, 1e-15 * v);
     // A box just larger than the bounding box on one side only still contains the tet, but
     // goes through the clipping path with planes that do not cut.
-    dvec3 lo = glm::min(glm::min(t[0], t[1]), glm::min(t[2], t[3])), hi = glm::max(glm::max(t[0], t[1]), glm::max(t[2], t[3]));
+    dvec3 lo = glm::min(glm::min(t[0], t[1]), glm::min(t[2], t[3])),
+          hi = glm::max(glm::max(t[0], t[1]), glm::max(t[2], t[3]));
     EXPECT_NEAR(overlap(t, lo, hi), v, 1e-15 * v);
   }
 }
@@ -155,8 +156,8 @@ TEST(TetBoxOverlap, BoxContainingTetGivesTetVolume) {
 TEST(TetBoxOverlap, DisjointTouchingAndEmptyBoxesGiveZero) {
   const std::array<dvec3, 4> t = {dvec3(0, 0, 0), dvec3(1, 0, 0), dvec3(0, 1, 0), dvec3(0, 0, 1)};
   EXPECT_EQ(overlap(t, dvec3(2), dvec3(3)), 0.0);
-  EXPECT_EQ(overlap(t, dvec3(-1, -1, -1), dvec3(0, 1, 1)), 0.0);  // shares the face x = 0 only
-  EXPECT_EQ(overlap(t, dvec3(0.6, 0.6, 0), dvec3(1, 1, 1)), 0.0);  // beyond the slanted face
+  EXPECT_EQ(overlap(t, dvec3(-1, -1, -1), dvec3(0, 1, 1)), 0.0);           // shares the face x = 0 only
+  EXPECT_EQ(overlap(t, dvec3(0.6, 0.6, 0), dvec3(1, 1, 1)), 0.0);          // beyond the slanted face
   EXPECT_EQ(overlap(t, dvec3(0.1, 0.1, 0.1), dvec3(0.1, 0.5, 0.5)), 0.0);  // flat box
   const std::array<dvec3, 4> flat = {dvec3(0, 0, 0), dvec3(1, 0, 0), dvec3(0, 1, 0), dvec3(1, 1, 0)};
   EXPECT_EQ(overlap(flat, dvec3(-1), dvec3(2)), 0.0);
@@ -203,8 +204,10 @@ TEST(TetBoxOverlap, BoxesTilingTheBoundingBoxSumToTheTetVolume) {
   for (int n = 0; n < 100; ++n) {
     const auto t = random_tet(rng);
     const double v = tet_volume(t[0], t[1], t[2], t[3]);
-    const dvec3 lo = glm::min(glm::min(t[0], t[1]), glm::min(t[2], t[3])), hi = glm::max(glm::max(t[0], t[1]), glm::max(t[2], t[3]));
-    const auto xs = stretched_axis(lo.x, hi.x, 5, 1.4), ys = stretched_axis(lo.y, hi.y, 4, 0.7), zs = stretched_axis(lo.z, hi.z, 6, 1.1);
+    const dvec3 lo = glm::min(glm::min(t[0], t[1]), glm::min(t[2], t[3])),
+                hi = glm::max(glm::max(t[0], t[1]), glm::max(t[2], t[3]));
+    const auto xs = stretched_axis(lo.x, hi.x, 5, 1.4), ys = stretched_axis(lo.y, hi.y, 4, 0.7),
+               zs = stretched_axis(lo.z, hi.z, 6, 1.1);
     double sum = 0;
     for (std::size_t k = 0; k + 1 < zs.size(); ++k)
       for (std::size_t j = 0; j + 1 < ys.size(); ++j)
@@ -270,7 +273,8 @@ TEST(MediumMapping, KuhnCubeConservesTheIntegralOnAStretchedGrid) {
 
 TEST(MediumMapping, JitteredMeshConservesSmoothAndDiscontinuousFields) {
   const TetMesh m = kuhn_mesh(dvec3(-0.5, 0, 1), dvec3(1.5, 1.2, 2.4), {7, 5, 6}, 0.15, 11);
-  GridField g = make_grid(stretched_axis(-0.5, 1.5, 13, 1.15), stretched_axis(0, 1.2, 11, 0.9), stretched_axis(1, 2.4, 9, 1.2));
+  GridField g =
+      make_grid(stretched_axis(-0.5, 1.5, 13, 1.15), stretched_axis(0, 1.2, 11, 0.9), stretched_axis(1, 2.4, 9, 1.2));
   g.times = {0, 1, 2};
   g.frames = {sample_cells(g, smooth), sample_cells(g, step), std::vector<double>(g.num_cells(), 0.25)};
   MappingReport report;
@@ -306,7 +310,8 @@ TEST(MediumMapping, AgreesWithPerCellOverlaps) {
     for (int k = 0; k < g.nz(); ++k)
       for (int j = 0; j < g.ny(); ++j)
         for (int i = 0; i < g.nx(); ++i)
-          integral += g.frames[0][g.index(i, j, k)] * overlap(tet, {g.x[i], g.y[j], g.z[k]}, {g.x[i + 1], g.y[j + 1], g.z[k + 1]});
+          integral +=
+              g.frames[0][g.index(i, j, k)] * overlap(tet, {g.x[i], g.y[j], g.z[k]}, {g.x[i + 1], g.y[j + 1], g.z[k + 1]});
     const double v = tet_volume(tet[0], tet[1], tet[2], tet[3]);
     EXPECT_NEAR(avg[0][t], integral / v, 1e-13 * avg[0][t]) << "tet " << t;
   }
@@ -402,9 +407,10 @@ TEST(MediumMapping, CorridorSizedMeshIsFastAndConservative) {
     EXPECT_NEAR(mesh_integral(m, avg[f]), exact, 1e-12 * exact) << "frame " << f;
   }
   EXPECT_LT(report.clip_volume_rel_error, 1e-12);
-  std::printf("%zu tets on a 50x12x24 grid, 3 frames: %.3f s wall with %d threads, %.3f s CPU; "
-              "integral_rel_error %.3g, clip_volume_rel_error %.3g\n", m.tets.size(), seconds, omp_get_max_threads(),
-              cpu_seconds, report.integral_rel_error, report.clip_volume_rel_error);
+  std::printf(
+      "%zu tets on a 50x12x24 grid, 3 frames: %.3f s wall with %d threads, %.3f s CPU; "
+      "integral_rel_error %.3g, clip_volume_rel_error %.3g\n",
+      m.tets.size(), seconds, omp_get_max_threads(), cpu_seconds, report.integral_rel_error, report.clip_volume_rel_error);
   RecordProperty("seconds", std::to_string(seconds));
 }
 

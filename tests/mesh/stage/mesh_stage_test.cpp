@@ -50,9 +50,7 @@ TEST(MeshStage, CorridorMeshesWithExactVolumeAndRegions) {
     if (p.region == 0) {
       EXPECT_NEAR(glm::dot(p.normal, glm::dvec3(1, 0, 0)), 1.0, 1e-12);  // out of the fluid = +x
     }
-    if (p.region == 1) {
-      EXPECT_TRUE(c.materials[p.material].open);
-    }
+    if (p.region == 1) { EXPECT_TRUE(c.materials[p.material].open); }
   }
   // Homogeneous medium: one frame, the case's value in every tet.
   ASSERT_EQ(f.medium_frames.size(), 1u);
@@ -156,7 +154,8 @@ TEST(MeshStage, MeshIsTheSameInEveryCallAndFloatingPointMode) {
   auto expect_same = [&](const mesh::MeshFile& again) {
     ASSERT_EQ(again.mesh.num_tets(), reference.mesh.num_tets());
     ASSERT_EQ(again.mesh.points.size(), reference.mesh.points.size());
-    for (std::size_t i = 0; i < reference.mesh.points.size(); ++i) ASSERT_EQ(again.mesh.points[i], reference.mesh.points[i]) << i;
+    for (std::size_t i = 0; i < reference.mesh.points.size(); ++i)
+      ASSERT_EQ(again.mesh.points[i], reference.mesh.points[i]) << i;
     for (std::size_t t = 0; t < reference.mesh.num_tets(); ++t) ASSERT_EQ(again.mesh.tets[t], reference.mesh.tets[t]) << t;
     EXPECT_EQ(again.mesh.patches.size(), reference.mesh.patches.size());
   };

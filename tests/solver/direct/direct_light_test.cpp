@@ -60,8 +60,8 @@ struct Room {
   mesh::TetMesh mesh;
   std::unique_ptr<mesh::TetWalker> walker;
   explicit Room(bool with_pillar) {
-    mesh = box_mesh({8, 8, 6}, {0, 0, 0}, {4, 4, 3}, with_pillar ? std::vector<mesh::testing::Box>{pillar}
-                                                                 : std::vector<mesh::testing::Box>{});
+    mesh = box_mesh({8, 8, 6}, {0, 0, 0}, {4, 4, 3},
+                    with_pillar ? std::vector<mesh::testing::Box>{pillar} : std::vector<mesh::testing::Box>{});
     walker = std::make_unique<mesh::TetWalker>(mesh);
   }
 };
@@ -233,9 +233,7 @@ TEST(DirectIrradiance, EmittingRectangleMatchesViewFactorAndConverges) {
     const double rms = std::sqrt(sq / seeds) / exact;
     // Jittered strata on a smooth integrand: RMS error ~ 1/n; stated bound 0.3 / n.
     EXPECT_LT(rms, 0.3 / n) << n;
-    if (n > 4) {
-      EXPECT_LT(rms, 0.4 * previous_rms) << n;
-    }
+    if (n > 4) { EXPECT_LT(rms, 0.4 * previous_rms) << n; }
     previous_rms = rms;
     std::printf("emitting rectangle: %4d samples, RMS relative error %.2e\n", n, rms);
   }

@@ -25,8 +25,8 @@ const optics::BandSpectrum kWhite(1, 1.0);
 
 // L = ∫_0^t_end e^{-beta s} sigma_s p(wi . d) I(-wi) e^{-beta r} / r^2 ds, in the variable
 // theta (s = Delta + D tan theta), where the integrand is smooth; composite Simpson, 2e5 steps.
-double single_scatter_reference(const glm::dvec3& o, const glm::dvec3& d, double t_end, const glm::dvec3& c,
-                                double beta, double sigma_s, const optics::PhaseFunction& phase,
+double single_scatter_reference(const glm::dvec3& o, const glm::dvec3& d, double t_end, const glm::dvec3& c, double beta,
+                                double sigma_s, const optics::PhaseFunction& phase,
                                 const std::function<double(const glm::dvec3&)>& intensity) {
   const double delta = glm::dot(c - o, d), dist = glm::length(c - (o + delta * d));
   const double ta = std::atan2(-delta, dist), tb = std::atan2(t_end - delta, dist);
@@ -94,8 +94,10 @@ TEST_P(SingleScatter, PointLightMatchesQuadratureAndEquiangularBeatsUniform) {
   const double ratio = su.variance / se.variance;
   RecordProperty("variance_ratio_uniform_over_equiangular", std::to_string(ratio));
   RecordProperty("equiangular_rel_stderr_per_ray", std::to_string(std::sqrt(se.variance) / ref));
-  std::printf("g = %.1f: reference %.6g, equiangular %.6g +- %.2g (rel. sd per ray %.3g), uniform %.6g, "
-              "variance ratio %.1f\n", g, ref, se.mean, se.stderr_, std::sqrt(se.variance) / ref, su.mean, ratio);
+  std::printf(
+      "g = %.1f: reference %.6g, equiangular %.6g +- %.2g (rel. sd per ray %.3g), uniform %.6g, "
+      "variance ratio %.1f\n",
+      g, ref, se.mean, se.stderr_, std::sqrt(se.variance) / ref, su.mean, ratio);
   EXPECT_GT(ratio, 30.0);
 }
 
@@ -123,8 +125,8 @@ TEST(SingleScatter, TorchBeamIsClippedToItsCone) {
   EXPECT_LT(std::abs(sc.mean - ref), 0.005 * ref) << sc.mean << " vs " << ref;
   EXPECT_LT(std::abs(su.mean - ref), 5 * su.stderr_);
   EXPECT_GT(su.variance / sc.variance, 1.5);  // measured 2.2: only the tets the beam's edge crosses gain
-  std::printf("torch: reference %.6g, clipped %.6g +- %.2g, unclipped %.6g +- %.2g\n", ref, sc.mean, sc.stderr_,
-              su.mean, su.stderr_);
+  std::printf("torch: reference %.6g, clipped %.6g +- %.2g, unclipped %.6g +- %.2g\n", ref, sc.mean, sc.stderr_, su.mean,
+              su.stderr_);
   // A ray that misses the cone sees nothing, exactly.
   EXPECT_EQ(estimate(dc, {2.5, 0.05, 2.9}, d, 50).mean, 0.0);
 }
@@ -164,8 +166,8 @@ TEST(SingleScatter, EmittingPanelMatchesNestedQuadrature) {
   uniform.scatter_sampling = ScatterSampling::Uniform;
   const DirectLight de(ch.walker, medium, lights, equi), du(ch.walker, medium, lights, uniform);
   const Stats se = estimate(de, o, d, 3000), su = estimate(du, o, d, 3000);
-  std::printf("panel: reference %.6g, equiangular %.6g +- %.2g, uniform %.6g +- %.2g\n", ref, se.mean, se.stderr_,
-              su.mean, su.stderr_);
+  std::printf("panel: reference %.6g, equiangular %.6g +- %.2g, uniform %.6g +- %.2g\n", ref, se.mean, se.stderr_, su.mean,
+              su.stderr_);
   EXPECT_LT(std::abs(se.mean - ref), 0.005 * ref);
   EXPECT_LT(std::abs(se.mean - ref), 4 * se.stderr_ + 1e-4 * ref);
   EXPECT_LT(std::abs(su.mean - ref), 5 * su.stderr_ + 1e-4 * ref);

@@ -63,5 +63,5 @@ TEST(MediumOptics, VacuumAndValidation) {
   EXPECT_TRUE(v.phase(1).isotropic());
   std::vector<optics::PhaseFunction> one(1);
   EXPECT_THROW(MediumOptics(1, {1.0, -1.0}, {0.0, 0.0}, one), Error);  // negative kappa
-  EXPECT_THROW(MediumOptics(1, {1.0}, {0.0, 0.0}, one), Error);         // sizes differ
+  EXPECT_THROW(MediumOptics(1, {1.0}, {0.0, 0.0}, one), Error);        // sizes differ
 }

@@ -23,7 +23,8 @@ namespace {
 struct Mean {
   double mean = 0, stderr_ = 0;
 };
-template <class F> Mean mean_of(int n, F&& f) {
+template <class F>
+Mean mean_of(int n, F&& f) {
   double sum = 0, sq = 0;
   for (int i = 0; i < n; ++i) {
     const double v = f(std::uint64_t(i) * 7919 + 11);
@@ -101,8 +102,7 @@ TEST(ScatterPath, TwoValuedMediumMatchesQuadratureAndPerSegmentSum) {
               per_ray.stderr_, per_seg.mean, per_seg.stderr_, path.size());
   EXPECT_LT(std::abs(per_ray.mean - ref), 0.01 * ref);
   EXPECT_LT(std::abs(per_ray.mean - ref), 4 * per_ray.stderr_ + 1e-3 * ref);
-  EXPECT_LT(std::abs(per_ray.mean - per_seg.mean),
-            4 * std::hypot(per_ray.stderr_, per_seg.stderr_) + 1e-3 * ref);
+  EXPECT_LT(std::abs(per_ray.mean - per_seg.mean), 4 * std::hypot(per_ray.stderr_, per_seg.stderr_) + 1e-3 * ref);
   // Deterministic in the seed.
   EXPECT_EQ(direct.in_scatter_path(o, d, path, 42)[0], direct.in_scatter_path(o, d, path, 42)[0]);
   // Nothing without scattering, and nothing from an empty path.

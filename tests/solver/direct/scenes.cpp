@@ -31,11 +31,16 @@ mesh::TetMesh box_mesh(glm::ivec3 cells, glm::dvec3 corner, glm::dvec3 size, con
   out.tets = std::move(kept);
   mesh::build_connectivity(out);
   // One patch per wall plane (axis, coordinate, side of the fluid), as the structured generator does.
-  struct Plane { int axis; double x; int side; };
+  struct Plane {
+    int axis;
+    double x;
+    int side;
+  };
   std::vector<Plane> planes;
   for (std::size_t b = 0; b < out.boundary_faces.size(); ++b) {
     const auto& f = out.boundary_faces[b];
-    const glm::dvec3 p0 = out.points[std::size_t(f[0])], p1 = out.points[std::size_t(f[1])], p2 = out.points[std::size_t(f[2])];
+    const glm::dvec3 p0 = out.points[std::size_t(f[0])], p1 = out.points[std::size_t(f[1])],
+                     p2 = out.points[std::size_t(f[2])];
     int axis = -1;
     for (int a = 0; a < 3; ++a)
       if (p0[a] == p1[a] && p0[a] == p2[a]) axis = a;

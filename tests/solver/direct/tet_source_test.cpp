@@ -60,7 +60,7 @@ double triangle_integral(const glm::dvec3& c, const glm::dvec3& p0, const glm::d
   const double parts = rule(p0, m01, m20) + rule(m01, p1, m12) + rule(m20, m12, p2) + rule(m01, m12, m20);
   if (depth >= 10 || std::abs(whole - parts) <= 1e-11 * std::abs(parts)) return parts;
   return triangle_integral(c, p0, m01, m20, f, depth + 1) + triangle_integral(c, m01, p1, m12, f, depth + 1) +
-         triangle_integral(c, m20, m12, p2, f, depth + 1) + triangle_integral(c, m01, m12, m20, f, depth + 1);
+      triangle_integral(c, m20, m12, p2, f, depth + 1) + triangle_integral(c, m01, m12, m20, f, depth + 1);
 }
 
 // Reference ∫_tet T / r^2 dV about c: signed cones from c over the four faces (the radial
@@ -119,7 +119,8 @@ TEST_P(FirstCollision, TetMeansMatchTheExactVolumeIntegral) {
     const double err = std::abs(got - ref) / ref;
     glm::dvec3 centroid = box.mesh.tet_centroid(t);
     double radius = 0;
-    for (int i = 0; i < 4; ++i) radius = std::max(radius, glm::length(box.mesh.points[std::size_t(box.mesh.tets[t][i])] - centroid));
+    for (int i = 0; i < 4; ++i)
+      radius = std::max(radius, glm::length(box.mesh.points[std::size_t(box.mesh.tets[t][i])] - centroid));
     (glm::length(c - centroid) < 3 * radius ? worst_near : worst_far) =
         std::max(glm::length(c - centroid) < 3 * radius ? worst_near : worst_far, err);
     sum_sq += (got - ref) * (got - ref) * v;
@@ -128,8 +129,8 @@ TEST_P(FirstCollision, TetMeansMatchTheExactVolumeIntegral) {
     EXPECT_NEAR(src.fluence(t, 0) * sigma_s, got, 1e-12 * got);
     EXPECT_NEAR(src.absorbed(t, 0), beta * src.fluence(t, 0) * v, 1e-12 * src.absorbed(t, 0));
   }
-  std::printf("light (%.2f %.2f %.2f): worst rel. error near-field tets %.2e, far tets %.2e, total %.2e\n", c.x, c.y,
-              c.z, worst_near, worst_far, std::abs(sum_got - sum_ref) / sum_ref);
+  std::printf("light (%.2f %.2f %.2f): worst rel. error near-field tets %.2e, far tets %.2e, total %.2e\n", c.x, c.y, c.z,
+              worst_near, worst_far, std::abs(sum_got - sum_ref) / sum_ref);
   RecordProperty("worst_near", std::to_string(worst_near));
   RecordProperty("worst_far", std::to_string(worst_far));
   // Stated errors: near-field rule (cones in polar form, homogeneous medium exact) 1e-7; far
@@ -140,7 +141,7 @@ TEST_P(FirstCollision, TetMeansMatchTheExactVolumeIntegral) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Lights, FirstCollision,
-                         ::testing::Values(SourceCase{{0.53, 0.47, 0.61}, 0.2},   // inside a jittered tet
+                         ::testing::Values(SourceCase{{0.53, 0.47, 0.61}, 0.2},  // inside a jittered tet
                                            SourceCase{{0.6, 0.6, 0.6}, 0.0},     // on a mesh vertex
                                            SourceCase{{0.5, 0.3, 0.4}, 0.0}),    // on an edge / face
                          source_case_name);
@@ -169,7 +170,8 @@ TEST(FirstCollision, TwoMediaAcrossThePlaneNearTheLight) {
     const double err = std::abs(src.fluence(t, 0) - ref) / ref;
     const glm::dvec3 centroid = box.mesh.tet_centroid(t);
     double radius = 0;
-    for (int i = 0; i < 4; ++i) radius = std::max(radius, glm::length(box.mesh.points[std::size_t(box.mesh.tets[t][i])] - centroid));
+    for (int i = 0; i < 4; ++i)
+      radius = std::max(radius, glm::length(box.mesh.points[std::size_t(box.mesh.tets[t][i])] - centroid));
     const bool near = glm::length(c - centroid) < 3 * radius;
     double& worst = near ? worst_near : worst_far;
     worst = std::max(worst, err);
@@ -178,8 +180,8 @@ TEST(FirstCollision, TwoMediaAcrossThePlaneNearTheLight) {
     for (int i = 0; i < 4; ++i) same = same && box.mesh.points[std::size_t(box.mesh.tets[t][i])].x <= x0 - 0.2 + 1e-12;
     if (same) worst_same_medium = std::max(worst_same_medium, err);
   }
-  std::printf("two media: worst rel. error near-field tets %.2e (in the light's medium %.2e), far tets %.2e\n",
-              worst_near, worst_same_medium, worst_far);
+  std::printf("two media: worst rel. error near-field tets %.2e (in the light's medium %.2e), far tets %.2e\n", worst_near,
+              worst_same_medium, worst_far);
   // Stated for this extreme jump (beta x6 at 7 cm from the light, tets up to tau ~ 1): 5e-2 in
   // the near-field tets across the jump (the quadratic fit of the transmittance ratio over a
   // face), 1e-2 in the far tets (degree-5 rule where tau > 0.5); the tets in the light's own
@@ -213,7 +215,8 @@ TEST(EnergyBalance, ClosedBlackBoxWithIsotropicPointLight) {
   Cube box(6, 0.2);
   const double intensity = 25.0, flux = 4 * std::numbers::pi * intensity;
   for (double beta : {0.0, 1.0, 4.0, 20.0, 200.0}) {
-    const MediumOptics medium = beta == 0 ? MediumOptics::vacuum(1) : grey_medium(box.mesh.num_tets(), 0.5 * beta, 0.5 * beta);
+    const MediumOptics medium =
+        beta == 0 ? MediumOptics::vacuum(1) : grey_medium(box.mesh.num_tets(), 0.5 * beta, 0.5 * beta);
     SceneLights lights;
     lights.add(std::make_unique<lights::PointLight>("bulb", glm::dvec3(0.43, 0.52, 0.55), intensity, kWhite));
     const DirectLight direct(*box.walker, medium, lights);
@@ -223,8 +226,8 @@ TEST(EnergyBalance, ClosedBlackBoxWithIsotropicPointLight) {
     for (std::size_t p = 0; p < box.mesh.patches.size(); ++p) on_walls += walls.irradiance(p, 0) * box.mesh.patches[p].area;
     for (std::size_t t = 0; t < box.mesh.num_tets(); ++t) in_medium += tets.absorbed(t, 0);
     const double imbalance = (on_walls + in_medium - flux) / flux;
-    std::printf("beta %.1f: walls %.6f, medium %.6f of the flux, imbalance %.2e\n", beta, on_walls / flux,
-                in_medium / flux, imbalance);
+    std::printf("beta %.1f: walls %.6f, medium %.6f of the flux, imbalance %.2e\n", beta, on_walls / flux, in_medium / flux,
+                imbalance);
     // Stated: |imbalance| < 1e-3 (measured 3.4e-4: the jittered 4-point patch quadrature; the
     // tet integrals are exact to 1e-10 near the light and ~1e-3 per tet far from it).
     EXPECT_LT(std::abs(imbalance), 1e-3) << beta;
@@ -237,8 +240,8 @@ TEST(Determinism, OneAndTwoThreadsGiveIdenticalResults) {
   const optics::BandSet grey = optics::BandSet::grey();
   SceneLights lights;
   lights.add(std::make_unique<lights::PointLight>("bulb", glm::dvec3(0.4, 0.5, 0.6), 10.0, kWhite));
-  lights.add(std::make_unique<lights::SpotLight>("torch", glm::dvec3(0.1, 0.6, 0.6), glm::dvec3(1, 0, 0), 300.0, 20.0,
-                                                 15.0, kWhite),
+  lights.add(std::make_unique<lights::SpotLight>("torch", glm::dvec3(0.1, 0.6, 0.6), glm::dvec3(1, 0, 0), 300.0, 20.0, 15.0,
+                                                 kWhite),
              std::cos(20 * std::numbers::pi / 180));
   SurfaceRegion region{"panel", {0.3, 0.3, 1.2}, {0.9, 0.7, 1.2}, "glow", {}};
   Material glow;

@@ -139,6 +139,6 @@ TEST(Transmittance, ShadowRayThroughput) {
   }
   const double per_ray = double(steps) / n;
   RecordProperty("shadow_rays_per_second", std::to_string(n / sec));
-  std::printf("shadow rays: %.3g rays/s on one thread, %.1f tets per ray, %.3g tet steps/s (%zu tets)\n", n / sec,
-              per_ray, n * per_ray / sec, m.num_tets());
+  std::printf("shadow rays: %.3g rays/s on one thread, %.1f tets per ray, %.3g tet steps/s (%zu tets)\n", n / sec, per_ray,
+              n * per_ray / sec, m.num_tets());
 }

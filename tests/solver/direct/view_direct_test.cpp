@@ -36,8 +36,8 @@ std::vector<PathSegment> walk_path(const mesh::TetWalker& walker, const glm::dve
 // composite Simpson with n intervals in theta (s = s_f + h tan theta, ds / r^2 = dtheta / h),
 // eye transmittance from the segments, light transmittance t_light(x, wi, r, tet).
 template <class TLight>
-double reference(const MediumOptics& medium, const std::vector<PathSegment>& path, const glm::dvec3& o,
-                 const glm::dvec3& d, const glm::dvec3& c, double I, int n, TLight&& t_light) {
+double reference(const MediumOptics& medium, const std::vector<PathSegment>& path, const glm::dvec3& o, const glm::dvec3& d,
+                 const glm::dvec3& c, double I, int n, TLight&& t_light) {
   std::vector<double> tau0(path.size(), 0.0);
   for (std::size_t i = 1; i < path.size(); ++i)
     tau0[i] = tau0[i - 1] + medium.extinction(path[i - 1].tet, 0) * (path[i - 1].t1 - path[i - 1].t0);
@@ -88,17 +88,15 @@ TEST(ViewDirect, HomogeneousPointLightMatchesReferenceIncludingNearLampRay) {
       const glm::dvec3 d = glm::normalize(target - o);
       const std::vector<PathSegment> path = walk_path(sc.walker, o, d);
       ASSERT_GT(path.size(), 10u);
-      const double ref = reference(sc.medium, path, o, d, c, I, 400000,
-                                   [&](const glm::dvec3&, const glm::dvec3&, double r, std::int32_t) {
-                                     return std::exp(-beta * r);
-                                   });
+      const double ref =
+          reference(sc.medium, path, o, d, c, I, 400000,
+                    [&](const glm::dvec3&, const glm::dvec3&, double r, std::int32_t) { return std::exp(-beta * r); });
       const double got = vd.in_scatter_path(o, d, path)[0];
       if (getenv("VST_DBG")) {
         const ViewDirect fine(sc.walker, sc.medium, sc.lights, depth, ViewDirectSettings{0.01, 6});
-        const double ref2 = reference(sc.medium, path, o, d, c, I, 4000000,
-                                   [&](const glm::dvec3&, const glm::dvec3&, double r, std::int32_t) {
-                                     return std::exp(-beta * r);
-                                   });
+        const double ref2 =
+            reference(sc.medium, path, o, d, c, I, 4000000,
+                      [&](const glm::dvec3&, const glm::dvec3&, double r, std::int32_t) { return std::exp(-beta * r); });
         std::printf("fine rule %.10g, ref 4e6 %.10g\n", fine.in_scatter_path(o, d, path)[0], ref2);
       }
       std::printf("g %.1f: reference %.10g, deterministic %.10g, rel %.2e\n", g, ref, got, got / ref - 1);
@@ -150,13 +148,12 @@ TEST(ViewDirect, ShadowOfAnObstructionMatchesExactShadowWalks) {
     return tr.along(ScenePoint{x, t, -1}, wi, r)[0];
   };
   const double ref = reference(sc.medium, path, o, d, c, 100.0, 40000, exact);
-  const double lit = reference(sc.medium, path, o, d, c, 100.0, 40000,
-                               [&](const glm::dvec3&, const glm::dvec3&, double r, std::int32_t) {
-                                 return std::exp(-0.4 * r);
-                               });
+  const double lit =
+      reference(sc.medium, path, o, d, c, 100.0, 40000,
+                [&](const glm::dvec3&, const glm::dvec3&, double r, std::int32_t) { return std::exp(-0.4 * r); });
   const double got = vd.in_scatter_path(o, d, path)[0];
-  std::printf("shadowed: reference %.8g (unshadowed %.8g), deterministic %.8g, rel %.2e, %llu exact walks\n", ref, lit,
-              got, got / ref - 1, static_cast<unsigned long long>(vd.exact_walks()));
+  std::printf("shadowed: reference %.8g (unshadowed %.8g), deterministic %.8g, rel %.2e, %llu exact walks\n", ref, lit, got,
+              got / ref - 1, static_cast<unsigned long long>(vd.exact_walks()));
   ASSERT_LT(ref, 0.9 * lit);  // the block does shade part of the ray
   ASSERT_GT(ref, 0.02 * lit);
   EXPECT_GT(vd.exact_walks(), 0u);
@@ -179,8 +176,8 @@ TEST(ViewDirect, ShadowOfAnObstructionMatchesExactShadowWalks) {
     else worst = std::max(worst, rel);
     shaded += e_ref == 0 && glm::dot(n, c - x) > 0;
   }
-  std::printf("wall irradiance: worst relative difference %.2e over %zu faces (%d in shadow, %d slivers missed)\n",
-              worst, m.boundary_faces.size(), shaded, missed);
+  std::printf("wall irradiance: worst relative difference %.2e over %zu faces (%d in shadow, %d slivers missed)\n", worst,
+              m.boundary_faces.size(), shaded, missed);
   EXPECT_GT(shaded, 0);
   EXPECT_LE(missed, int(m.boundary_faces.size() / 100));
   EXPECT_LT(worst, 1e-9);

@@ -35,8 +35,8 @@ Moments moments(const AngularSet& s) {
 }
 
 TEST(AngularSet, EveryFamilyIntegratesLowMomentsExactly) {
-  const char* all[] = {"S2", "S4", "S6", "S8", "S10", "S12", "S14", "S16", "T1", "T2", "T3", "T4", "T8",
-                       "FVM4x8", "FVM8x16", "FDS100", "FDS300"};
+  const char* all[] = {"S2", "S4", "S6", "S8", "S10",    "S12",     "S14",    "S16",   "T1",
+                       "T2", "T3", "T4", "T8", "FVM4x8", "FVM8x16", "FDS100", "FDS300"};
   for (const char* sp : all) {
     SCOPED_TRACE(sp);
     const AngularSet s = make_angular_set(sp);
@@ -49,7 +49,8 @@ TEST(AngularSet, EveryFamilyIntegratesLowMomentsExactly) {
     const bool exact_second = sp[0] == 'S' || sp[0] == 'T';  // octahedral symmetry
     for (int a = 0; a < 3; ++a)
       for (int b = 0; b < 3; ++b)
-        EXPECT_NEAR(m.second[a][b], a == b ? 4 * kPi / 3 : 0.0, a != b || exact_second ? 1e-12 : (s.size() < 100 ? 0.05 : 0.01) * 4 * kPi / 3);
+        EXPECT_NEAR(m.second[a][b], a == b ? 4 * kPi / 3 : 0.0,
+                    a != b || exact_second ? 1e-12 : (s.size() < 100 ? 0.05 : 0.01) * 4 * kPi / 3);
     const std::string name = sp;
     const bool exact_half = name == "S4" || name == "S6" || name == "S8";
     // Finite-volume and T_N sets use point directions: their half-range moment converges with
@@ -83,9 +84,7 @@ TEST(AngularSet, StrictSpelling) {
     try {
       make_angular_set(bad);
       ADD_FAILURE() << "accepted " << bad;
-    } catch (const Error& e) {
-      EXPECT_EQ(e.category(), ErrorCategory::CaseFile);
-    }
+    } catch (const Error& e) { EXPECT_EQ(e.category(), ErrorCategory::CaseFile); }
   }
 }
 

@@ -26,7 +26,11 @@ double metric(const transport::TransportResult& r, const std::string& name) {
 // DOM too with S4..S8, whose half-range moment is exactly pi on the axis-aligned walls (other
 // sets emit J / H_in from walls, which conserves the flux but not the equilibrium radiance).
 TEST(DomSolver, IsothermalEnclosureStaysInEquilibrium) {
-  struct C { double kappa, sigma, g, eps; const char* q; Scheme scheme; };
+  struct C {
+    double kappa, sigma, g, eps;
+    const char* q;
+    Scheme scheme;
+  };
   for (const C& c : {C{1.0, 0.0, 0.0, 1.0, "S4", Scheme::Step}, C{0.1, 2.0, 0.0, 0.5, "S8", Scheme::Exponential},
                      C{0.01, 3.0, 0.9, 0.3, "S6", Scheme::Exponential}, C{0.0005, 5.0, 0.98, 0.5, "S8", Scheme::Step}}) {
     SCOPED_TRACE(std::string(c.q) + " g=" + std::to_string(c.g));
@@ -52,8 +56,8 @@ TEST(DomSolver, IsothermalEnclosureStaysInEquilibrium) {
     EXPECT_LT(eE, 1e-7);
     std::printf("max |G/4piB - 1| = %.1e, max |E/piB - 1| = %.1e\n", eG, eE);
     EXPECT_LT(r.balance.rel_error, 1e-8);
-    std::printf("%s albedo %.4f g %.2f: %d sweeps, residual %.1e\n", c.q, c.sigma / (c.kappa + c.sigma), c.g,
-                r.iterations, r.residual);
+    std::printf("%s albedo %.4f g %.2f: %d sweeps, residual %.1e\n", c.q, c.sigma / (c.kappa + c.sigma), c.g, r.iterations,
+                r.residual);
   }
 }
 

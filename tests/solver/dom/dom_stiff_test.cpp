@@ -113,8 +113,8 @@ TEST(DomStiff, EnergyBalanceHoldsWhereTheResidualAloneWouldNot) {
       for (const auto& [name, value] : r.metrics)
         if (name == "balance_tightenings") t = value;
       ASSERT_GE(t, 0) << "no balance_tightenings metric";
-      std::printf("beta L %.0f g %.2f: %d sweeps, residual %.1e, balance %.1e, %g tightenings\n", beta, g,
-                  r.iterations, r.residual, r.balance.rel_error, t);
+      std::printf("beta L %.0f g %.2f: %d sweeps, residual %.1e, balance %.1e, %g tightenings\n", beta, g, r.iterations,
+                  r.residual, r.balance.rel_error, t);
       EXPECT_TRUE(r.converged);
       EXPECT_LE(r.balance.rel_error, 10 * s.tolerance);
       tightened += t > 0;

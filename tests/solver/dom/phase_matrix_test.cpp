@@ -16,8 +16,8 @@ TEST(PhaseMatrix, ConservesEnergyAndAsymmetry) {
     for (double g : {-0.7, 0.0, 0.5, 0.9, 0.98}) {
       SCOPED_TRACE(std::string(sp) + " g=" + std::to_string(g));
       const AngularSet q = make_angular_set(sp);
-      const optics::PhaseFunction phase = g == 0 ? optics::PhaseFunction(optics::IsotropicPhase{})
-                                                 : optics::PhaseFunction(optics::HenyeyGreensteinPhase(g));
+      const optics::PhaseFunction phase =
+          g == 0 ? optics::PhaseFunction(optics::IsotropicPhase{}) : optics::PhaseFunction(optics::HenyeyGreensteinPhase(g));
       const PhaseMatrix pm = make_phase_matrix(q, phase);
       ASSERT_TRUE(pm.asymmetry_conserved);
       const int M = pm.size;

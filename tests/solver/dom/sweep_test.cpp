@@ -71,7 +71,8 @@ TEST(Sweep, VacuumCarriesABoundaryValueExactly) {
     const glm::dvec3 s = glm::normalize(glm::dvec3{0.3, 0.5, 0.81});
     const SweepOrder o = sweep_order(g, s);
     std::vector<double> src(nt, 0.0), beta(nt, 0.0), bin(nb, 2.5), cell(nt), face(nt), bout(nb, -1);
-    sweep_direction(g, o, scheme, s, src.data(), beta.data(), bin.data(), nullptr, cell.data(), face.data(), bout.data(), nullptr);
+    sweep_direction(g, o, scheme, s, src.data(), beta.data(), bin.data(), nullptr, cell.data(), face.data(), bout.data(),
+                    nullptr);
     for (double v : cell) EXPECT_NEAR(v, 2.5, 1e-13);
   }
 }
@@ -85,7 +86,8 @@ TEST(Sweep, ThickCellsGoToTheLocalEquilibrium) {
   const SweepOrder o = sweep_order(g, s);
   for (Scheme scheme : {Scheme::Step, Scheme::Exponential}) {
     std::vector<double> src(nt, 7e4), beta(nt, 1e4), bin(nb, 0.0), cell(nt), face(nt), bout(nb, 0);
-    sweep_direction(g, o, scheme, s, src.data(), beta.data(), bin.data(), nullptr, cell.data(), face.data(), bout.data(), nullptr);
+    sweep_direction(g, o, scheme, s, src.data(), beta.data(), bin.data(), nullptr, cell.data(), face.data(), bout.data(),
+                    nullptr);
     for (std::size_t t = 0; t < nt; ++t) {
       EXPECT_GE(cell[t], 0);
       EXPECT_LE(cell[t], 7.0 + 1e-12);

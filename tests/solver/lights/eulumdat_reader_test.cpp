@@ -25,8 +25,9 @@ glm::dvec3 c_dir(double c, double gamma) {
 }
 
 // A complete EULUMDAT text (CR+LF), one field per line as the format has it.
-std::string ldt(int isym, int mc, double dc, const std::vector<double>& gammas, const std::vector<std::vector<double>>& planes,
-                double lamp_flux = 2000, double lorl = 80, const std::string& eol = "\r\n") {
+std::string ldt(int isym, int mc, double dc, const std::vector<double>& gammas,
+                const std::vector<std::vector<double>>& planes, double lamp_flux = 2000, double lorl = 80,
+                const std::string& eol = "\r\n") {
   std::ostringstream s;
   auto line = [&](const auto& v) { s << v << eol; };
   line("VST synthetic");
@@ -38,11 +39,11 @@ std::string ldt(int isym, int mc, double dc, const std::vector<double>& gammas, 
   line(gammas.size() > 1 ? gammas[1] - gammas[0] : 0);
   for (const char* t : {"report", "name", "number", "file.ldt", "date"}) line(t);
   for (int i = 0; i < 9; ++i) line(100);  // dimensions
-  line(100);                               // DFF
+  line(100);                              // DFF
   line(lorl);
-  line(1.0);                               // conversion factor
-  line(0);                                 // tilt
-  line(1);                                 // lamp sets
+  line(1.0);  // conversion factor
+  line(0);    // tilt
+  line(1);    // lamp sets
   line(1);
   line("LED");
   line(lamp_flux);
@@ -62,9 +63,7 @@ const std::vector<double> kGammas = {0, 45, 90};
 vst::Error parse_error(const std::string& text) {
   try {
     parse_eulumdat(text, "bad.ldt");
-  } catch (const vst::Error& e) {
-    return e;
-  }
+  } catch (const vst::Error& e) { return e; }
   ADD_FAILURE() << "file accepted";
   return vst::Error(vst::ErrorCategory::Internal, "none");
 }
@@ -81,7 +80,8 @@ TEST(EulumdatReader, DownlightAgreesWithItsIesTwinEverywhere) {
 }
 
 TEST(EulumdatReader, Isym0NoSymmetry) {
-  PhotometricData d = parse_eulumdat(ldt(0, 4, 90, kGammas, {{100, 80, 0}, {100, 60, 0}, {100, 40, 0}, {100, 20, 0}}), "s0.ldt");
+  PhotometricData d =
+      parse_eulumdat(ldt(0, 4, 90, kGammas, {{100, 80, 0}, {100, 60, 0}, {100, 40, 0}, {100, 20, 0}}), "s0.ldt");
   // cd/klm x 2000 lm / 1000: hand values between planes, wrapping from C270 to C360 = C0.
   EXPECT_NEAR(d.web.intensity(c_dir(45, 45)), 2 * 70.0, 1e-12);
   EXPECT_NEAR(d.web.intensity(c_dir(135, 45)), 2 * 50.0, 1e-12);

@@ -31,9 +31,7 @@ std::string header(const std::string& tilt = "TILT=NONE") {
 vst::Error parse_error(const std::string& text, const std::string& name = "bad.ies") {
   try {
     parse_ies(text, name);
-  } catch (const vst::Error& e) {
-    return e;
-  }
+  } catch (const vst::Error& e) { return e; }
   ADD_FAILURE() << "file accepted";
   return vst::Error(vst::ErrorCategory::Internal, "none");
 }
@@ -54,7 +52,8 @@ TEST(IesReader, DownlightAssetFluxAndIntensities) {
   EXPECT_LT(std::abs(d.web.flux() / d.rated_flux - 1.0), 0.005);
   // At table nodes I = (1000/pi) cos(gamma) (3 decimals in the file), in every C plane.
   for (double g : {0.0, 25.0, 60.0, 85.0})
-    for (double c : {0.0, 77.0, 190.0}) EXPECT_NEAR(d.web.intensity(c_dir(c, g)), 1000 / std::numbers::pi * std::cos(g * kDeg), 1e-3);
+    for (double c : {0.0, 77.0, 190.0})
+      EXPECT_NEAR(d.web.intensity(c_dir(c, g)), 1000 / std::numbers::pi * std::cos(g * kDeg), 1e-3);
   // Between nodes: linear, e.g. gamma = 47.5 between 45 (225.079) and 50 (204.606) cd.
   EXPECT_NEAR(d.web.intensity(c_dir(10, 47.5)), 0.5 * (225.079 + 204.606), 1e-9);
   EXPECT_EQ(d.web.intensity(c_dir(0, 120)), 0.0);
@@ -106,8 +105,9 @@ TEST(IesReader, TypeCBilateralAboutC90C270) {
 TEST(IesReader, TypeCNoSymmetryWithAndWithoutC360) {
   std::string body = "1 1 0\r\n0 45 90\r\n";
   std::string f360 = header() + "1 -1 1 3 5 1 2 0 0 0\r\n" + body +
-                     "0 90 180 270 360\r\n100 80 0\r\n100 60 0\r\n100 40 0\r\n100 20 0\r\n100 80 0\r\n";
-  std::string f270 = header() + "1 -1 1 3 4 1 2 0 0 0\r\n" + body + "0 90 180 270\r\n100 80 0\r\n100 60 0\r\n100 40 0\r\n100 20 0\r\n";
+      "0 90 180 270 360\r\n100 80 0\r\n100 60 0\r\n100 40 0\r\n100 20 0\r\n100 80 0\r\n";
+  std::string f270 =
+      header() + "1 -1 1 3 4 1 2 0 0 0\r\n" + body + "0 90 180 270\r\n100 80 0\r\n100 60 0\r\n100 40 0\r\n100 20 0\r\n";
   for (const std::string& f : {f360, f270}) {
     PhotometricData d = parse_ies(f, "full.ies");
     EXPECT_NEAR(d.web.intensity(c_dir(315, 45)), 50.0, 1e-12);  // between C270 (20) and C360 = C0 (80)
@@ -176,7 +176,8 @@ TEST(IesReader, TiltIncludeAndTiltFile) {
 
 TEST(IesReader, LM63_1995BallastLampFactorScales) {
   // 1995: the second ballast value is the ballast-lamp photometric factor and scales candela.
-  std::string f = "IESNA:LM-63-1995\r\n[TEST] x\r\nTILT=NONE\r\n1 500 2 2 1 1 2 0 0 0\r\n0.9 0.5 10\r\n0 90\r\n0\r\n10 0\r\n";
+  std::string f =
+      "IESNA:LM-63-1995\r\n[TEST] x\r\nTILT=NONE\r\n1 500 2 2 1 1 2 0 0 0\r\n0.9 0.5 10\r\n0 90\r\n0\r\n10 0\r\n";
   PhotometricData d = parse_ies(f, "old.ies");
   EXPECT_NEAR(d.web.intensity({0, 0, -1}), 10 * 2 * 0.9 * 0.5, 1e-12);
   EXPECT_NEAR(d.rated_flux, 500 * 2 * 0.9 * 0.5, 1e-12);

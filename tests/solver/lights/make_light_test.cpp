@@ -45,8 +45,9 @@ TEST(MakeLight, EveryTypeFromTheCase) {
   auto sp = make_light(spot, bands);
   ASSERT_NE(dynamic_cast<SpotLight*>(sp.get()), nullptr);
   EXPECT_NEAR(sp->luminous_flux(),
-              2 * std::numbers::pi * 1000 * ((1 - std::cos(25 * std::numbers::pi / 180)) +
-                                             0.5 * (std::cos(25 * std::numbers::pi / 180) - std::cos(30 * std::numbers::pi / 180))),
+              2 * std::numbers::pi * 1000 *
+                  ((1 - std::cos(25 * std::numbers::pi / 180)) +
+                   0.5 * (std::cos(25 * std::numbers::pi / 180) - std::cos(30 * std::numbers::pi / 180))),
               1e-9);
 
   Light ies;
@@ -88,9 +89,7 @@ TEST(MakeLight, InvalidInputsNameTheirKey) {
   try {
     make_light(ies, BandSet::rgb());
     FAIL();
-  } catch (const vst::Error& e) {
-    EXPECT_EQ(e.category(), vst::ErrorCategory::InputFile);
-  }
+  } catch (const vst::Error& e) { EXPECT_EQ(e.category(), vst::ErrorCategory::InputFile); }
 }
 
 TEST(MakeLight, SurfaceRegionOfALuminousMaterial) {

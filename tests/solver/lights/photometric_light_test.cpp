@@ -61,7 +61,8 @@ TEST(PhotometricLight, OrientationFollowsDirectionAndUp) {
 
 TEST(PhotometricLight, TiltFactorAtTheLuminaireTilt) {
   std::string f =
-      "IESNA:LM-63-2002\n[TEST] t\nTILT=INCLUDE\n1\n3\n0 45 90\n1.0 0.8 0.5\n1 1000 1 2 1 1 2 0 0 0\n1 1 0\n0 90\n0\n100 0\n";
+      "IESNA:LM-63-2002\n[TEST] t\nTILT=INCLUDE\n1\n3\n0 45 90\n1.0 0.8 0.5\n1 1000 1 2 1 1 2 0 0 0\n1 1 0\n0 90\n0\n100 "
+      "0\n";
   glm::dvec3 dir(std::sin(30 * kDeg), 0, -std::cos(30 * kDeg));  // 30 deg from straight down
   PhotometricLight l("tilted", {0, 0, 0}, dir, {0, 0, 1}, parse_ies(f, "t.ies"), 1.0, vst::optics::BandSpectrum(3, 1.0));
   double factor = 1.0 - (30.0 / 45) * 0.2;

@@ -93,7 +93,8 @@ TEST(PhotometricWeb, SamplingPdfIsNormalisedAndUnbiased) {
   for (int i = 0; i < nt; ++i)
     for (int j = 0; j < np; ++j) {
       double t = (i + 0.5) * std::numbers::pi / nt, p = (j + 0.5) * 2 * std::numbers::pi / np;
-      integral += w.pdf(w.direction(p / kDeg, t / kDeg)) * std::sin(t) * (std::numbers::pi / nt) * (2 * std::numbers::pi / np);
+      integral +=
+          w.pdf(w.direction(p / kDeg, t / kDeg)) * std::sin(t) * (std::numbers::pi / nt) * (2 * std::numbers::pi / np);
     }
   EXPECT_NEAR(integral, 1.0, 1e-3);
   std::mt19937_64 rng(17);

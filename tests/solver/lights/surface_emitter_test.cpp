@@ -25,7 +25,7 @@ double corner_form_factor(double a, double b, double c) {
   double A = a / c, B = b / c;
   return (A / std::sqrt(1 + A * A) * std::atan(B / std::sqrt(1 + A * A)) +
           B / std::sqrt(1 + B * B) * std::atan(A / std::sqrt(1 + B * B))) /
-         (2 * std::numbers::pi);
+      (2 * std::numbers::pi);
 }
 
 }  // namespace
@@ -39,7 +39,7 @@ TEST(SurfaceEmitter, LuminanceIsWhatAnObserverSees) {
   // An emitting surface of 100 cd/m^2 seen in vacuum has luminance 100 cd/m^2, from any angle in front.
   EXPECT_NEAR(bands.luminance(panel.radiance({0.3, 0.6}, glm::normalize(glm::dvec3(0.5, 0.2, -1)))), 100.0, 1e-12);
   EXPECT_EQ(bands.luminance(panel.radiance({0.3, 0.6}, {0, 0, 1})), 0.0);  // one-sided
-  EXPECT_NEAR(panel.luminous_flux(), std::numbers::pi * 100 * 2, 1e-9);  // M = pi L
+  EXPECT_NEAR(panel.luminous_flux(), std::numbers::pi * 100 * 2, 1e-9);    // M = pi L
 }
 
 TEST(SurfaceEmitter, IlluminanceBelowACornerMatchesTheFormFactor) {
@@ -107,8 +107,7 @@ TEST(SurfaceEmitter, UprightFrameReadsFromTheFront) {
   EXPECT_EQ(glm::normalize(glm::cross(h.edge_u, h.edge_v)), glm::dvec3(0, 0, 1));
   // With a 2 x 2 red/green over blue/white texture, the viewer's top-left corner is red.
   BandSet bands = BandSet::rgb();
-  auto tex = std::make_shared<const EmissionTexture>(
-      EmissionTexture(2, 2, {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 1}}));
+  auto tex = std::make_shared<const EmissionTexture>(EmissionTexture(2, 2, {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 1}}));
   RectangleEmitter wall("w", f, std::make_shared<const SurfaceEmission>(10.0, vst::Rgb(1.0), tex, bands));
   BandSpectrum top_left = wall.radiance({0.01, 0.99}, {1, 0, 0});
   EXPECT_GT(top_left[0], 10 * top_left[1]);

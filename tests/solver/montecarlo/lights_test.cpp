@@ -76,10 +76,10 @@ TEST(AreaLight, IrradianceBelowAnEmittingCeilingMatchesTheViewFactor) {
   EXPECT_LT(e.std_error[0], 0.01 * exact);
   // Off centre, from an interior point (a sensor): the sum of four corner rectangles.
   const glm::dvec3 y(0.2, 0.7, 0.4);
-  const double h = 0.6, exact_y = s.L * (mct::corner_rectangle_irradiance(0.2, 0.7, h) +
-                                         mct::corner_rectangle_irradiance(0.8, 0.7, h) +
-                                         mct::corner_rectangle_irradiance(0.2, 0.3, h) +
-                                         mct::corner_rectangle_irradiance(0.8, 0.3, h));
+  const double h = 0.6,
+               exact_y = s.L *
+      (mct::corner_rectangle_irradiance(0.2, 0.7, h) + mct::corner_rectangle_irradiance(0.8, 0.7, h) +
+       mct::corner_rectangle_irradiance(0.2, 0.3, h) + mct::corner_rectangle_irradiance(0.8, 0.3, h));
   const Estimate ey = pt.irradiance({y, -1, -1}, {0, 0, 1}, 20000, 8);
   EXPECT_NEAR(ey.mean[0], exact_y, 4.5 * ey.std_error[0]) << ey.mean[0] << " +- " << ey.std_error[0];
   // Seen directly, the ceiling has its radiance (no light sampling competes at the eye).

@@ -18,9 +18,8 @@ std::int32_t wall_face(const mesh::TetMesh& m, const glm::dvec3& p);
 std::int32_t patch_with_normal(const mesh::TetMesh& m, const glm::dvec3& n);
 
 // Homogeneous medium with per-band kappa, sigma_s and HG g (0: isotropic), optional emission.
-direct::MediumOptics band_medium(std::size_t tets, const std::vector<double>& kappa,
-                                 const std::vector<double>& sigma_s, const std::vector<double>& g,
-                                 const std::vector<double>& emission = {});
+direct::MediumOptics band_medium(std::size_t tets, const std::vector<double>& kappa, const std::vector<double>& sigma_s,
+                                 const std::vector<double>& g, const std::vector<double>& emission = {});
 
 // Irradiance / L at height h below the corner of an a x b Lambertian rectangle of radiance L,
 // on a plane parallel to it: pi L F, F the differential-to-rectangle view factor

@@ -62,8 +62,8 @@ TEST(Statistics, StandardErrorsAreHonest) {
   // The spread of the run means against the mean reported variance: the direct statement that
   // s / sqrt(N) is the error of a mean (relative s.d. of this ratio ~ sqrt(2 / runs) = 0.08).
   const double ratio = (m2 / runs) / (se2 / runs);
-  std::printf("z-scores over %d runs of %d samples: mean %.3f, variance %.3f; var(means) / mean(se^2) = %.3f\n",
-              runs, n, mean, var, ratio);
+  std::printf("z-scores over %d runs of %d samples: mean %.3f, variance %.3f; var(means) / mean(se^2) = %.3f\n", runs, n,
+              mean, var, ratio);
   EXPECT_LT(std::abs(mean), 0.25);
   EXPECT_GT(var, 0.75);
   EXPECT_LT(var, 1.3);
@@ -81,15 +81,15 @@ TEST(Statistics, StandardErrorsAreHonestForLightSampling) {
   const direct::MediumOptics vacuum = direct::MediumOptics::vacuum(1);
   direct::SceneLights lights;
   auto emission = std::make_shared<const lights::SurfaceEmission>(10.0, Rgb(1.0), nullptr, optics::BandSet::grey());
-  lights.add(std::make_unique<lights::RectangleEmitter>(
-                 "ceiling", lights::upright_frame({0, 0, 1}, {1, 1, 1}, {0, 0, -1}), emission),
+  lights.add(std::make_unique<lights::RectangleEmitter>("ceiling", lights::upright_frame({0, 0, 1}, {1, 1, 1}, {0, 0, -1}),
+                                                        emission),
              -1, 0);
   const PathTracer pt(walker, vacuum, lights, SurfaceProperties::black(m.patches.size(), 1));
   const glm::dvec3 x(0.3, 0.6, 0.2);
-  const double h = 0.8, exact = 10.0 * (mct::corner_rectangle_irradiance(0.3, 0.6, h) +
-                                        mct::corner_rectangle_irradiance(0.7, 0.6, h) +
-                                        mct::corner_rectangle_irradiance(0.3, 0.4, h) +
-                                        mct::corner_rectangle_irradiance(0.7, 0.4, h));
+  const double h = 0.8,
+               exact = 10.0 *
+      (mct::corner_rectangle_irradiance(0.3, 0.6, h) + mct::corner_rectangle_irradiance(0.7, 0.6, h) +
+       mct::corner_rectangle_irradiance(0.3, 0.4, h) + mct::corner_rectangle_irradiance(0.7, 0.4, h));
   const int runs = 300, n = 64;
   double sum = 0, sum2 = 0;
   for (int i = 0; i < runs; ++i) {
@@ -162,11 +162,12 @@ TEST(Statistics, Throughput) {
   const auto t0 = std::chrono::steady_clock::now();
   const Estimate g = pt.fluence({{1, 1, 1}, -1, -1}, 40000, 5, &stats);
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("throughput: %llu paths in %.3f s = %.3g paths/s, %.2f vertices/path, %.3g tet steps/s, "
-              "%.3g shadow rays/s, %d threads (G = %.4g +- %.2g lx, %llu capped, %llu lost)\n",
-              (unsigned long long)stats.paths, s, double(stats.paths) / s, double(stats.vertices) / double(stats.paths),
-              double(stats.tet_steps) / s, double(stats.shadow_rays) / s, omp_get_max_threads(), g.mean[0],
-              g.std_error[0], (unsigned long long)stats.capped, (unsigned long long)stats.lost);
+  std::printf(
+      "throughput: %llu paths in %.3f s = %.3g paths/s, %.2f vertices/path, %.3g tet steps/s, "
+      "%.3g shadow rays/s, %d threads (G = %.4g +- %.2g lx, %llu capped, %llu lost)\n",
+      (unsigned long long)stats.paths, s, double(stats.paths) / s, double(stats.vertices) / double(stats.paths),
+      double(stats.tet_steps) / s, double(stats.shadow_rays) / s, omp_get_max_threads(), g.mean[0], g.std_error[0],
+      (unsigned long long)stats.capped, (unsigned long long)stats.lost);
   EXPECT_EQ(stats.paths, 40000u);
   EXPECT_EQ(stats.capped, 0u);
   EXPECT_EQ(stats.lost, 0u);

@@ -118,8 +118,6 @@ TEST(Cie1931, MalformedTableNamesFileAndLine) {
   try {
     CieObserver::from_file(path);
     FAIL() << "unequal spacing accepted";
-  } catch (const vst::Error& e) {
-    EXPECT_EQ(e.where().line, 3);
-  }
+  } catch (const vst::Error& e) { EXPECT_EQ(e.where().line, 3); }
   std::filesystem::remove(path);
 }

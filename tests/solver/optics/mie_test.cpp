@@ -39,32 +39,29 @@ TEST_P(MieWiscombe, MatchesPublishedTable) {
   const WiscombeCase c = GetParam();
   MieEfficiencies e = mie_efficiencies({c.n, -c.k}, c.x);
   const double tol = 1.5e-6;  // half a unit of the sixth decimal, plus margin
-  if (!std::isnan(c.Q_ext)) {
-    EXPECT_NEAR(e.Q_ext, c.Q_ext, tol);
-  }
+  if (!std::isnan(c.Q_ext)) { EXPECT_NEAR(e.Q_ext, c.Q_ext, tol); }
   EXPECT_NEAR(e.Q_sca, c.Q_sca, tol);
   EXPECT_NEAR(e.g, c.g, tol);
   EXPECT_TRUE(std::isfinite(e.Q_back) && e.Q_back >= 0);
 }
 
 constexpr double kNotPrinted = std::numeric_limits<double>::quiet_NaN();
-INSTANTIATE_TEST_SUITE_P(
-    Table, MieWiscombe,
-    ::testing::Values(WiscombeCase{0.75, 0, 0.099, kNotPrinted, 0.000007, 0.001448},
-                      WiscombeCase{0.75, 0, 0.101, kNotPrinted, 0.000008, 0.001507},
-                      WiscombeCase{0.75, 0, 10, 2.232265, 2.232265, 0.896473},
-                      WiscombeCase{0.75, 0, 1000, 1.997908, 1.997908, 0.844944},
-                      WiscombeCase{1.33, 1e-5, 1, kNotPrinted, 0.093923, 0.184517},
-                      WiscombeCase{1.33, 1e-5, 100, 2.101321, 2.096594, 0.868959},
-                      WiscombeCase{1.33, 1e-5, 10000, 2.004089, 1.723857, 0.907840},
-                      WiscombeCase{1.5, 1, 0.055, 0.101491, 0.000011, 0.000491},
-                      WiscombeCase{1.5, 1, 0.056, 0.103347, 0.000012, 0.000509},
-                      WiscombeCase{1.5, 1, 1, 2.336321, 0.663454, 0.192136},
-                      WiscombeCase{1.5, 1, 100, 2.097502, 1.283697, 0.850252},
-                      WiscombeCase{1.5, 1, 10000, 2.004368, 1.236575, 0.846309},
-                      WiscombeCase{10, 10, 1, 2.532993, 2.049405, -0.110664},
-                      WiscombeCase{10, 10, 100, 2.071124, 1.836785, 0.556215},
-                      WiscombeCase{10, 10, 10000, 2.005914, 1.795393, 0.548194}));
+INSTANTIATE_TEST_SUITE_P(Table, MieWiscombe,
+                         ::testing::Values(WiscombeCase{0.75, 0, 0.099, kNotPrinted, 0.000007, 0.001448},
+                                           WiscombeCase{0.75, 0, 0.101, kNotPrinted, 0.000008, 0.001507},
+                                           WiscombeCase{0.75, 0, 10, 2.232265, 2.232265, 0.896473},
+                                           WiscombeCase{0.75, 0, 1000, 1.997908, 1.997908, 0.844944},
+                                           WiscombeCase{1.33, 1e-5, 1, kNotPrinted, 0.093923, 0.184517},
+                                           WiscombeCase{1.33, 1e-5, 100, 2.101321, 2.096594, 0.868959},
+                                           WiscombeCase{1.33, 1e-5, 10000, 2.004089, 1.723857, 0.907840},
+                                           WiscombeCase{1.5, 1, 0.055, 0.101491, 0.000011, 0.000491},
+                                           WiscombeCase{1.5, 1, 0.056, 0.103347, 0.000012, 0.000509},
+                                           WiscombeCase{1.5, 1, 1, 2.336321, 0.663454, 0.192136},
+                                           WiscombeCase{1.5, 1, 100, 2.097502, 1.283697, 0.850252},
+                                           WiscombeCase{1.5, 1, 10000, 2.004368, 1.236575, 0.846309},
+                                           WiscombeCase{10, 10, 1, 2.532993, 2.049405, -0.110664},
+                                           WiscombeCase{10, 10, 100, 2.071124, 1.836785, 0.556215},
+                                           WiscombeCase{10, 10, 10000, 2.005914, 1.795393, 0.548194}));
 
 // Backscatter amplitudes S1(180 deg) of test cases 5-8 (same source), van de Hulst convention.
 TEST(Mie, BackscatterAmplitudesOfNonAbsorbingCases) {
@@ -109,9 +106,7 @@ TEST(Mie, RayleighLimit) {
     MieEfficiencies e = mie_efficiencies(m, x);
     RayleighEfficiencies r = rayleigh_efficiencies(m, x);
     EXPECT_LT(rel(e.Q_sca, r.Q_sca), 1e-4) << m;
-    if (r.Q_abs > 0) {
-      EXPECT_LT(rel(e.Q_abs, r.Q_abs), 1e-4) << m;
-    }
+    if (r.Q_abs > 0) { EXPECT_LT(rel(e.Q_abs, r.Q_abs), 1e-4) << m; }
     EXPECT_NEAR(e.g, 0.0, 1e-5);  // Rayleigh scattering is symmetric fore/aft
   }
   // Convergence is O(x^2): the error drops 100x per decade of x.

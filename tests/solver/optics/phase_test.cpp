@@ -90,8 +90,14 @@ std::vector<Model> models() {
 
 TEST(Phase, EveryModelIntegratesToOneWithMeanCosineG) {
   for (const Model& m : models()) {
-    EXPECT_NEAR(sphere_integral(m.p, [](double) { return 1.0; }, m.edges), 1.0, 1e-6) << m.p.name();
-    EXPECT_NEAR(sphere_integral(m.p, [](double mu) { return mu; }, m.edges), m.p.mean_cosine(), 1e-6) << m.p.name();
+    EXPECT_NEAR(sphere_integral(
+                    m.p, [](double) { return 1.0; }, m.edges),
+                1.0, 1e-6)
+        << m.p.name();
+    EXPECT_NEAR(sphere_integral(
+                    m.p, [](double mu) { return mu; }, m.edges),
+                m.p.mean_cosine(), 1e-6)
+        << m.p.name();
     EXPECT_DOUBLE_EQ(m.p.legendre_moment(0), 1.0);
   }
 }
@@ -122,7 +128,8 @@ TEST(Phase, TabulatedMomentsAreExactForItsTable) {
   std::vector<Model> m = models();
   const Model& mie = m[m.size() - 2];
   for (int l : {1, 2, 5, 12}) {
-    double numeric = sphere_integral(mie.p, [l](double mu) { return legendre(l, mu); }, mie.edges);
+    double numeric = sphere_integral(
+        mie.p, [l](double mu) { return legendre(l, mu); }, mie.edges);
     EXPECT_NEAR(mie.p.legendre_moment(l), numeric, 1e-10) << "l=" << l;
   }
   // Mie's own phase function of a small soot sphere: the table's g is the sphere's to 1e-4.

@@ -35,7 +35,7 @@ TEST(Polydisperse, RayleighRegimeMatchesLognormalMoments) {
   EXPECT_NEAR(p.bulk.mass_absorption / rayleigh_mass_absorption(kSoot, kLambda, kRho), 1.0, 2e-4);
   double d6 = std::pow(dg, 6) * std::exp(18 * ln2), d3 = std::pow(dg, 3) * std::exp(4.5 * ln2);
   double k_sca = 2 * std::pow(std::numbers::pi, 5) * scattering_function(kSoot) / (3 * std::pow(kLambda, 4)) * d6 /
-                 (kRho * std::numbers::pi / 6 * d3);
+      (kRho * std::numbers::pi / 6 * d3);
   EXPECT_NEAR(p.bulk.mass_scattering / k_sca, 1.0, 5e-4);
 }
 

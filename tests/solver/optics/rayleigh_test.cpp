@@ -26,7 +26,8 @@ TEST(Rayleigh, MassAbsorptionIsSizeIndependent) {
   const double lambda = 550e-9, rho = 1800;
   for (double r : {1e-9, 5e-9}) {
     double x = 2 * std::numbers::pi * r / lambda;
-    double k_abs = rayleigh_efficiencies(m, x).Q_abs * std::numbers::pi * r * r / (rho * 4.0 / 3.0 * std::numbers::pi * r * r * r);
+    double k_abs =
+        rayleigh_efficiencies(m, x).Q_abs * std::numbers::pi * r * r / (rho * 4.0 / 3.0 * std::numbers::pi * r * r * r);
     EXPECT_NEAR(k_abs / rayleigh_mass_absorption(m, lambda, rho), 1.0, 1e-12);
   }
   // Soot at 550 nm: 6 pi 0.2595391 / (1800 kg/m^3 * 550e-9 m) = 4941.61 m^2/kg (hand value).

@@ -62,13 +62,12 @@ TEST(SootOptics, PhysicalModelsMatchTheirModules) {
   SootOptics mie(m, b);
   const SootOpticsSettings& s = m.optics;
   for (int i = 0; i < 3; ++i) {
-    AggregateOptics a = rdg_fa({s.n, -s.k}, b[i].wavelength,
-                               {s.primary_diameter, s.primaries, s.fractal_dimension, s.fractal_prefactor},
-                               s.particle_density);
+    AggregateOptics a =
+        rdg_fa({s.n, -s.k}, b[i].wavelength, {s.primary_diameter, s.primaries, s.fractal_dimension, s.fractal_prefactor},
+               s.particle_density);
     EXPECT_DOUBLE_EQ(rdg.band(i).bulk.mass_extinction, a.bulk.mass_extinction);
     EXPECT_NEAR(rdg.band(i).phase.mean_cosine(), a.bulk.g, 5e-4);
-    ParticleOptics p = lognormal_mie({s.n, -s.k}, b[i].wavelength, {s.median_diameter, s.geometric_std},
-                                     s.particle_density);
+    ParticleOptics p = lognormal_mie({s.n, -s.k}, b[i].wavelength, {s.median_diameter, s.geometric_std}, s.particle_density);
     EXPECT_DOUBLE_EQ(mie.band(i).bulk.mass_extinction, p.bulk.mass_extinction);
     EXPECT_NEAR(mie.band(i).phase.mean_cosine(), p.bulk.g, 5e-4);
   }

@@ -58,8 +58,8 @@ TEST(Thermal, WienDisplacement) {
 
 TEST(Thermal, BlackbodyFractionAgreesWithQuadrature) {
   const double T = 1000;
-  for (double lt : {5e-4, 1e-3, 2.897771955e-3, kSecondRadiation / 2.0 * 0.999, kSecondRadiation / 2.0 * 1.001,
-                    1e-2, 3e-2, 1e-1}) {
+  for (double lt :
+       {5e-4, 1e-3, 2.897771955e-3, kSecondRadiation / 2.0 * 0.999, kSecondRadiation / 2.0 * 1.001, 1e-2, 3e-2, 1e-1}) {
     double lambda = lt / T;
     double quad = planck_integral(1e-9, lambda, T) / blackbody_radiance(T);
     EXPECT_NEAR(blackbody_fraction(lt), quad, 1e-9) << "lambda T = " << lt;
@@ -67,7 +67,8 @@ TEST(Thermal, BlackbodyFractionAgreesWithQuadrature) {
   EXPECT_EQ(blackbody_fraction(0), 0.0);
   // lambda T = 10 m K: 1 - f = (15/pi^4)(z^3/3 - z^4/8 + ...), z = C2/(lambda T) (Rayleigh-Jeans end).
   double z = kSecondRadiation / 10.0;
-  EXPECT_NEAR(1.0 - blackbody_fraction(10.0), 15 / std::pow(std::numbers::pi, 4) * (z * z * z / 3 - z * z * z * z / 8), 1e-16);
+  EXPECT_NEAR(1.0 - blackbody_fraction(10.0), 15 / std::pow(std::numbers::pi, 4) * (z * z * z / 3 - z * z * z * z / 8),
+              1e-16);
   // Continuity where the two series meet (C2 / lambda T = 2).
   double at = kSecondRadiation / 2.0;
   EXPECT_NEAR(blackbody_fraction(at * (1 - 1e-12)), blackbody_fraction(at * (1 + 1e-12)), 1e-11);

@@ -16,16 +16,16 @@
 namespace vst::zone {
 namespace {
 
-using testing::Scene;
 using testing::homogeneous;
+using testing::Scene;
 using testing::zone_box;
 
 // Parallel, directly opposed equal rectangles a x b at distance c (Howell's catalogue, C-11).
 double parallel_rectangles(double a, double b, double c) {
   const double X = a / c, Y = b / c;
   const double t = std::log(std::sqrt((1 + X * X) * (1 + Y * Y) / (1 + X * X + Y * Y))) +
-                   X * std::sqrt(1 + Y * Y) * std::atan(X / std::sqrt(1 + Y * Y)) +
-                   Y * std::sqrt(1 + X * X) * std::atan(Y / std::sqrt(1 + X * X)) - X * std::atan(X) - Y * std::atan(Y);
+      X * std::sqrt(1 + Y * Y) * std::atan(X / std::sqrt(1 + Y * Y)) +
+      Y * std::sqrt(1 + X * X) * std::atan(Y / std::sqrt(1 + X * X)) - X * std::atan(X) - Y * std::atan(Y);
   return 2.0 / (std::numbers::pi * X * Y) * t;
 }
 
@@ -89,15 +89,14 @@ TEST(ZoneExchange, AbsorbingScatteringCubeConservesAndIsReciprocal) {
   const Eigen::VectorXd& T = e.ex.target[0];
   EXPECT_NEAR(T(Eigen::Index(np)), 4 * 1.5 * 0.125, 1e-12);  // 4 beta V of a 0.5 m cube
   // Raw rows conserve (each ray's share is deposited in full; homogeneous zones).
-  for (std::size_t i = 0; i < N; ++i) EXPECT_NEAR(S.row(Eigen::Index(i)).sum(), T(Eigen::Index(i)), 1e-9 * T(Eigen::Index(i)));
+  for (std::size_t i = 0; i < N; ++i)
+    EXPECT_NEAR(S.row(Eigen::Index(i)).sum(), T(Eigen::Index(i)), 1e-9 * T(Eigen::Index(i)));
   // Raw reciprocity holds to the sampling noise for the large entries (a gas zone's rays hit a
   // 0.5 m patch ~400 times: 5 % noise).
   for (std::size_t i = 0; i < N; ++i)
     for (std::size_t j = 0; j < N; ++j) {
       const double a = S(Eigen::Index(i), Eigen::Index(j)), b = S(Eigen::Index(j), Eigen::Index(i));
-      if (a + b > 0.05 * T(Eigen::Index(i))) {
-        EXPECT_NEAR(a, b, 0.12 * (a + b) / 2) << i << " " << j;
-      }
+      if (a + b > 0.05 * T(Eigen::Index(i))) { EXPECT_NEAR(a, b, 0.12 * (a + b) / 2) << i << " " << j; }
     }
   const SmoothingReport r = smooth_exchange_areas(S, T, 4000);
   EXPECT_LT(r.rms_rel_correction, 0.02);
@@ -151,7 +150,8 @@ TEST(ZoneSmoothing, RestoresReciprocityAndConservationOfAPerturbedMatrix) {
   Scene s(zone_box({1, 1, 1}, {1, 1, 1}, 1), direct::MediumOptics::vacuum(1));
   Eigen::MatrixXd exact(6, 6);
   for (int i = 0; i < 6; ++i)
-    for (int j = 0; j < 6; ++j) exact(i, j) = i == j ? 0.0 : (std::size_t(j) == opposite(s.mesh, std::size_t(i)) ? F_opp : F_adj);
+    for (int j = 0; j < 6; ++j)
+      exact(i, j) = i == j ? 0.0 : (std::size_t(j) == opposite(s.mesh, std::size_t(i)) ? F_opp : F_adj);
   const Eigen::VectorXd target = Eigen::VectorXd::Ones(6);
   Eigen::MatrixXd S = exact;
   SmoothingReport r0 = smooth_exchange_areas(S, target, 10);

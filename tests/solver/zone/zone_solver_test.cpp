@@ -15,8 +15,8 @@
 namespace vst::zone {
 namespace {
 
-using testing::Scene;
 using testing::homogeneous;
+using testing::Scene;
 using testing::zone_box;
 
 constexpr double kPi = std::numbers::pi;
@@ -30,7 +30,8 @@ ZoneSettings fast(int rays = 800) {
 }
 
 bool left_out_mentions(const transport::TransportResult& r, const std::string& what) {
-  return std::any_of(r.left_out.begin(), r.left_out.end(), [&](const std::string& s) { return s.find(what) != std::string::npos; });
+  return std::any_of(r.left_out.begin(), r.left_out.end(),
+                     [&](const std::string& s) { return s.find(what) != std::string::npos; });
 }
 
 double max_rel_diff(const std::vector<double>& a, const std::vector<double>& b) {
@@ -91,7 +92,8 @@ Scene& mixed_scene(Scene& s) {
   s.problem.reflectance[2] = s.problem.reflectance[3] = 0.0;
   s.problem.exitance[2] = 2.0;
   s.problem.patch_direct.irradiance = direct::BandField(np, 2);
-  for (std::size_t i = 0; i < np; ++i) s.problem.patch_direct.irradiance(i, 0) = s.problem.patch_direct.irradiance(i, 1) = double(i % 4);
+  for (std::size_t i = 0; i < np; ++i)
+    s.problem.patch_direct.irradiance(i, 0) = s.problem.patch_direct.irradiance(i, 1) = double(i % 4);
   s.problem.tet_direct.source = direct::BandField(nt, 2);
   s.problem.tet_direct.fluence = direct::BandField(nt, 2);
   s.problem.tet_direct.absorbed = direct::BandField(nt, 2);
@@ -116,7 +118,8 @@ TEST(ZoneSolver, EnergyBalanceClosesWithEverySource) {
   EXPECT_GT(r.balance.absorbed_gas[1], 0.0);
   for (double v : r.frame.tet_fluence) EXPECT_GE(v, 0.0);
   // Both bands have their own exchange areas.
-  const auto classes = std::find_if(r.metrics.begin(), r.metrics.end(), [](auto& m) { return m.first == "extinction_classes"; });
+  const auto classes =
+      std::find_if(r.metrics.begin(), r.metrics.end(), [](auto& m) { return m.first == "extinction_classes"; });
   ASSERT_NE(classes, r.metrics.end());
   EXPECT_EQ(classes->second, 2.0);
 }
@@ -135,7 +138,10 @@ TEST(ZoneSolver, StiffMediaStayFiniteAndConserve) {
 
 // Leaving out black-wall and non-scattering-gas unknowns gives the full system's answer.
 TEST(ZoneSolver, SkippingUnneededUnknownsChangesNothing) {
-  struct Case { double rho, kappa, sigma, emission; const char* mention; };
+  struct Case {
+    double rho, kappa, sigma, emission;
+    const char* mention;
+  };
   for (const Case& c : {Case{0.0, 0.4, 0.8, 0.3, "black walls"}, Case{0.5, 0.8, 0.0, 0.0, "albedo 0"},
                         Case{0.5, 0.8, 0.0, 0.3, "albedo 0"}}) {
     Scene s(zone_box({4, 4, 4}, {1, 1, 1}, 2), homogeneous(4 * 4 * 4 * 6, {c.kappa}, {c.sigma}, {c.emission}));
