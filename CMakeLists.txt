@@ -23,6 +23,9 @@ option(VST_FUZZ "Build the libFuzzer targets (clang; tests/fuzz, .ci/fuzz)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GNUInstallDirs)
+# `cmake --install` / cpack install what was built (vst and its data) without first building
+# every test program of a -DVST_TESTS=ON tree (CI packages the Release tree it tested).
+set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY ON)
 # ccache, when present, unless the user chose a launcher (CI's clean clone gains nothing, a
 # developer's rebuild after a branch switch does).
 find_program(VST_CCACHE ccache)

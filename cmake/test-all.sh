@@ -1,9 +1,16 @@
 #!/usr/bin/env bash
-# The README's test command (and CI's, .ci/run): installs what is needed, builds VST with its
-# tests, runs the test suite (not the slow validation runs), then the sanitizer build's unit and
-# regression tests (.ci/sanitize) and a short, reproducible fuzz run of every reader (.ci/fuzz ci:
-# fixed seed and executions, about 30 s per target). Prints each phase's wall time, and the
-# table of all phases at the end (also when a phase fails).
+# The README's test command (and CI's, .ci/run): installs what is needed, then runs every test
+# once, each in the tree it needs:
+#   - the Release tree builds vst and the validation test programs and runs the validation
+#     tests that are not slow (the manifest's comparisons at full speed); it is also the tree
+#     that is packaged (.ci/package);
+#   - the sanitizer tree (.ci/sanitize: the same -O3 with ASan + UBSan, warnings as errors)
+#     builds and runs the unit and regression tests;
+#   - the fuzz tree (.ci/fuzz ci: clang, fixed seed and executions, about 30 s per target)
+#     fuzzes every reader.
+# No test program is built twice. Prints each phase's wall time, and the table of all phases at
+# the end (also when a phase fails). `cmake --build build` alone still builds every test
+# program for a local `ctest --test-dir build -LE slow`.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 timings=()
@@ -23,8 +30,8 @@ phase() {  # phase NAME COMMAND...
 }
 phase "install dependencies" bash cmake/install-deps.sh
 phase "configure (Release)" cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DVST_TESTS=ON
-phase "build (Release)" cmake --build build -j2
-phase "tests (Release, -LE slow)" ctest --test-dir build -LE slow --output-on-failure -j2
-phase "sanitizer build + tests" bash .ci/sanitize
+phase "build (Release: vst, validation)" cmake --build build --target vst_validation_tests -j2
+phase "validation tests (Release)" ctest --test-dir build -L validation -LE slow --output-on-failure -j2
+phase "unit+regression (ASan+UBSan)" bash .ci/sanitize
 phase "package (.deb) check" bash .ci/package build
 phase "fuzz build + ci runs" bash .ci/fuzz ci

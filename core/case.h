@@ -213,11 +213,10 @@ struct OutputSettings {
 
 // [projection] (issue 16): how views gather direct light.
 struct ProjectionSettings {
-  // How views gather direct light: Deterministic (quadrature on the per-frame light depth, no
-  // random numbers) or MonteCarlo (per-sample shadow rays). MonteCarlo stays the default until
-  // the deterministic path is faster per view (docs/projection.md: the exact walks in tets a
-  // shadow edge crosses cost more than the stochastic estimator on cases/corridor today).
-  DirectGather direct = DirectGather::MonteCarlo;
+  // How views gather direct light: Deterministic (quadrature on the per-frame light depth and
+  // shadow planes, no random numbers; the default: noise-free and faster per view, see
+  // docs/projection.md) or MonteCarlo (per-sample shadow rays, the earlier estimator).
+  DirectGather direct = DirectGather::Deterministic;
   int aa_pattern = 0;          // deterministic: the one sub-pixel pattern every pixel uses
   int area_nodes = 4;          // deterministic: k x k nodes per area emitter for wall shading
   int scatter_area_nodes = 2;  // deterministic: k x k nodes per area emitter for single scattering

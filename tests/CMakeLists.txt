@@ -4,10 +4,23 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# What the sanitizer tree builds (.ci/sanitize): the unit and regression test programs and the
-# vst binary they run, nothing only the validation or slow tests need.
+# CI runs every test once (cmake/test-all.sh): the unit and regression tests in the sanitizer
+# tree (.ci/sanitize: the same -O3 with ASan + UBSan), the validation tests in the Release tree.
+# Each tree builds only its own programs and the vst binary they run:
+#   vst_unit_regression_tests   unit + regression programs (sanitizer tree)
+#   vst_validation_tests        validation programs that are not slow (Release tree)
+# `cmake --build build` (all) still builds every test program for a local `ctest`.
 add_custom_target(vst_unit_regression_tests)
 add_dependencies(vst_unit_regression_tests vst)
+add_custom_target(vst_validation_tests)
+add_dependencies(vst_validation_tests vst)
+
+# CI runs a test only through one of these labels: a test with none of them would run nowhere.
+function(vst_check_test_labels name labels)
+  if(NOT labels MATCHES "unit|regression|validation|slow")
+    message(FATAL_ERROR "test ${name}: labels '${labels}' include none of unit, regression, validation, slow")
+  endif()
+endfunction()
 
 # vst_test(<name> SOURCES ... LIBS ... [LABELS ...])
 function(vst_test name)
@@ -15,6 +28,7 @@ function(vst_test name)
   if(NOT T_LABELS)
     set(T_LABELS unit)
   endif()
+  vst_check_test_labels(${name} "${T_LABELS}")
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main vst_warnings)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
@@ -23,6 +37,8 @@ function(vst_test name)
     VST_BINARY="$<TARGET_FILE:vst>")
   if(T_LABELS MATCHES "unit|regression")
     add_dependencies(vst_unit_regression_tests ${name})
+  elseif(T_LABELS MATCHES "validation" AND NOT T_LABELS MATCHES "slow")
+    add_dependencies(vst_validation_tests ${name})
   endif()
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "${T_LABELS}"
                        DISCOVERY_TIMEOUT 60)
@@ -43,3 +59,10 @@ endforeach()
 # The include layering (DESIGN.md): core <- mesh <- solver <- projection <- app.
 add_test(NAME layering COMMAND bash ${PROJECT_SOURCE_DIR}/.ci/layering)
 set_tests_properties(layering PROPERTIES LABELS unit)
+
+# The tests added directly (add_test, not vst_test) are checked the same way.
+get_property(vst_direct_tests DIRECTORY PROPERTY TESTS)
+foreach(t ${vst_direct_tests})
+  get_test_property(${t} LABELS t_labels)
+  vst_check_test_labels(${t} "${t_labels}")
+endforeach()

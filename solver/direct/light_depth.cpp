@@ -75,57 +75,142 @@ LightDepth::LightDepth(const mesh::TetWalker& walker, const MediumOptics& medium
 
   const mesh::TetMesh& mesh = walker.mesh();
   const std::size_t nb = std::size_t(bands_);
+  // g from node `node` to point x (1/m per band), one walk; +inf where a wall blocks the light.
+  auto depth_to = [&](const LightNode& node, const glm::dvec3& x, double* g) {
+    for (std::size_t b = 0; b < nb; ++b) g[b] = kInf;
+    if (node.tet < 0) return;  // outside the fluid: blocked
+    const glm::dvec3 to = x - node.position;
+    const double r = glm::length(to);
+    if (!(r > 1e-12)) {
+      // The point is at the node: the limit of tau / r is the node tet's extinction.
+      for (std::size_t b = 0; b < nb; ++b) g[b] = medium.extinction(node.tet, int(b));
+      return;
+    }
+    // From the node to the point (not the reverse): the node lies inside the fluid, a vertex
+    // often on a wall, where the walk's end at the target is what `reached` accepts.
+    double tau[optics::kMaxBands] = {};
+    bool thick = false;
+    const mesh::WalkResult w = walker.walk(node.position, to / r, r, node.tet, [&](const mesh::RaySegment& s) {
+      if (medium.is_vacuum()) return true;
+      const double* e = medium.extinction_row(s.tet);
+      double least = kInf;
+      for (std::size_t b = 0; b < nb; ++b) {
+        tau[b] += e[b] * (s.t1 - s.t0);
+        least = std::min(least, tau[b]);
+      }
+      thick = least > Transmittance::kMaxOpticalDepth;
+      return !thick;
+    });
+    const bool reached = thick || w.end == mesh::WalkEnd::MaxDistance ||
+        (w.end == mesh::WalkEnd::Boundary && w.t_exit >= r * (1.0 - settings.tolerance));
+    if (reached) {
+      for (std::size_t b = 0; b < nb; ++b) g[b] = tau[b] / r;
+      return;
+    }
+    // Blocked. Where the node sends no light towards the point (a downlight's upper
+    // hemisphere, outside a spot's cone, behind an area emitter) its visibility cannot matter:
+    // I T = 0 either way, and I -> 0 continuously towards such directions. Marking it blocked
+    // would make every tet along the source's horizon "mixed" (the luminaire's own housing
+    // shades exactly that half-space), costing shadow-plane walks for nothing; so the point counts
+    // as seen, with the path-mean extinction of the part walked.
+    const glm::dvec3 out = to / r;
+    const SceneLight& l = lights[node.light];
+    const bool emits =
+        l.kind == SceneLight::Kind::Point ? l.point->luminous_intensity(out) > 0 : glm::dot(out, node.normal) > 0;
+    if (emits) return;  // stays +inf: a real shadow
+    for (std::size_t b = 0; b < nb; ++b) g[b] = w.t_exit > 1e-12 ? tau[b] / w.t_exit : medium.extinction(node.tet, int(b));
+  };
+
+  // Step 1: every vertex, per node.
   g_.assign(nodes_.size() * vertices_ * nb, kInf);
   const long nv = long(vertices_);
   for (std::size_t ni = 0; ni < nodes_.size(); ++ni) {
-    const LightNode& node = nodes_[ni];
-    if (node.tet < 0) continue;  // outside the fluid: every vertex blocked
+    if (nodes_[ni].tet < 0) continue;
+    walks_ += vertices_;
 #pragma omp parallel for schedule(dynamic, 64)
-    for (long v = 0; v < nv; ++v) {
-      double* g = &g_[(ni * vertices_ + std::size_t(v)) * nb];
-      const glm::dvec3 to = mesh.points[std::size_t(v)] - node.position;
-      const double r = glm::length(to);
-      if (!(r > 1e-12)) {
-        // The vertex is at the node: the limit of tau / r is the node tet's extinction.
-        for (std::size_t b = 0; b < nb; ++b) g[b] = medium.extinction(node.tet, int(b));
-        continue;
-      }
-      // From the node to the vertex (not the reverse): the node lies inside the fluid, a
-      // vertex often on a wall, where the walk's end at the target is what `reached` accepts.
-      double tau[optics::kMaxBands] = {};
-      bool thick = false;
-      const mesh::WalkResult w = walker.walk(node.position, to / r, r, node.tet, [&](const mesh::RaySegment& s) {
-        if (medium.is_vacuum()) return true;
-        const double* e = medium.extinction_row(s.tet);
-        double least = kInf;
-        for (std::size_t b = 0; b < nb; ++b) {
-          tau[b] += e[b] * (s.t1 - s.t0);
-          least = std::min(least, tau[b]);
-        }
-        thick = least > Transmittance::kMaxOpticalDepth;
-        return !thick;
-      });
-      const bool reached = thick || w.end == mesh::WalkEnd::MaxDistance ||
-          (w.end == mesh::WalkEnd::Boundary && w.t_exit >= r * (1.0 - settings.tolerance));
-      if (reached) {
-        for (std::size_t b = 0; b < nb; ++b) g[b] = tau[b] / r;
-        continue;
-      }
-      // Blocked. Where the node sends no light towards the vertex (a downlight's upper
-      // hemisphere, outside a spot's cone, behind an area emitter) its visibility cannot matter:
-      // I T = 0 either way, and I -> 0 continuously towards such directions. Marking it blocked
-      // would make every tet along the source's horizon "mixed" (the luminaire's own housing
-      // shades exactly that half-space), costing exact walks for nothing; so the vertex counts
-      // as seen, with the path-mean extinction of the part walked.
-      const glm::dvec3 out = to / r;
-      const SceneLight& l = lights[node.light];
-      const bool emits =
-          l.kind == SceneLight::Kind::Point ? l.point->luminous_intensity(out) > 0 : glm::dot(out, node.normal) > 0;
-      if (emits) continue;  // stays +inf: a real shadow
-      for (std::size_t b = 0; b < nb; ++b) g[b] = w.t_exit > 1e-12 ? tau[b] / w.t_exit : medium.extinction(node.tet, int(b));
+    for (long v = 0; v < nv; ++v) depth_to(nodes_[ni], mesh.points[std::size_t(v)], &g_[(ni * vertices_ + std::size_t(v)) * nb]);
+  }
+
+  // Step 2: the shadow plane of every (scatter node, tet) whose vertices disagree.
+  tets_ = mesh.num_tets();
+  for (std::size_t ni = 0; ni < nodes_.size(); ++ni) {
+    if (!nodes_[ni].for_scatter || nodes_[ni].tet < 0) continue;
+    for (std::size_t t = 0; t < tets_; ++t) {
+      int blocked_count = 0;
+      for (std::int32_t v : mesh.tets[t]) blocked_count += blocked(ni, v) ? 1 : 0;
+      if (blocked_count > 0 && blocked_count < 4) plane_keys_.push_back(std::uint64_t(ni) * tets_ + t);
     }
   }
+  plane_normals_.assign(plane_keys_.size() * 3, 0.0);
+  const long np = long(plane_keys_.size());
+  std::uint64_t plane_walks = 0;
+#pragma omp parallel for schedule(dynamic, 4) reduction(+ : plane_walks)
+  for (long i = 0; i < np; ++i) {
+    const std::size_t ni = std::size_t(plane_keys_[std::size_t(i)] / tets_);
+    const LightNode& node = nodes_[ni];
+    const auto& tv = mesh.tets[std::size_t(plane_keys_[std::size_t(i)] % tets_)];
+    double g[optics::kMaxBands];
+    auto seen = [&](const glm::dvec3& x) {
+      ++plane_walks;
+      depth_to(node, x, g);
+      return g[0] < 1e300;
+    };
+    // Where the shadow crosses each disagreeing edge, relative to the node: 20 bisection steps
+    // (1e-6 of the edge: a micrometre on the metre-sized edges of a building mesh).
+    glm::dvec3 u[6];
+    int nu = 0;
+    for (int e0 = 0; e0 < 4; ++e0)
+      for (int e1 = e0 + 1; e1 < 4; ++e1) {
+        const std::int32_t va = tv[std::size_t(e0)], vb = tv[std::size_t(e1)];
+        if (blocked(ni, va) == blocked(ni, vb)) continue;
+        const glm::dvec3 pa = mesh.points[std::size_t(va)], pb = mesh.points[std::size_t(vb)];
+        const bool seen_a = !blocked(ni, va);
+        double lo = 0, hi = 1;  // lo on a's side, hi on b's
+        for (int it = 0; it < 20; ++it) {
+          const double mid = 0.5 * (lo + hi);
+          (seen(pa + mid * (pb - pa)) == seen_a ? lo : hi) = mid;
+        }
+        u[nu++] = pa + (0.5 * (lo + hi)) * (pb - pa) - node.position;
+      }
+    // Newell-style mean normal of the planes through the node and two crossings, each cross
+    // product oriented like the largest one.
+    glm::dvec3 big(0);
+    for (int a = 0; a < nu; ++a)
+      for (int b = a + 1; b < nu; ++b) {
+        const glm::dvec3 cr = glm::cross(u[a], u[b]);
+        if (glm::dot(cr, cr) > glm::dot(big, big)) big = cr;
+      }
+    glm::dvec3 n(0);
+    for (int a = 0; a < nu; ++a)
+      for (int b = a + 1; b < nu; ++b) {
+        const glm::dvec3 cr = glm::cross(u[a], u[b]);
+        n += glm::dot(cr, big) >= 0 ? cr : -cr;
+      }
+    const double len = glm::length(n);
+    if (!(len > 0)) continue;  // degenerate (crossings in line with the node): normal 0, all blocked
+    n /= len;
+    // Orientation: the seen vertices on the positive side (by their signed distances).
+    double score = 0;
+    for (std::int32_t v : tv) score += (blocked(ni, v) ? -1.0 : 1.0) * glm::dot(n, mesh.points[std::size_t(v)] - node.position);
+    if (score < 0) n = -n;
+    plane_normals_[std::size_t(i) * 3 + 0] = n.x;
+    plane_normals_[std::size_t(i) * 3 + 1] = n.y;
+    plane_normals_[std::size_t(i) * 3 + 2] = n.z;
+  }
+  walks_ += plane_walks;
   seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace vst::direct
+
+namespace vst::direct {
+
+const double* LightDepth::shadow_plane(std::size_t node, std::int32_t tet) const {
+  if (plane_keys_.empty() || tet < 0) return nullptr;
+  const std::uint64_t key = std::uint64_t(node) * tets_ + std::uint64_t(tet);
+  const auto it = std::lower_bound(plane_keys_.begin(), plane_keys_.end(), key);
+  if (it == plane_keys_.end() || *it != key) return nullptr;
+  return &plane_normals_[std::size_t(it - plane_keys_.begin()) * 3];
 }
 
 }  // namespace vst::direct

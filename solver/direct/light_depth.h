@@ -21,6 +21,21 @@
 // Walks stop where every band's depth passes 46 (T < 1e-20); g is then that partial mean.
 // Storage: nodes x vertices x bands doubles (layout [node][vertex][band]), so it can be written
 // to solution.h5 as one dataset per frame.
+//
+// Shadow edges inside tets (single-scattering nodes only): where a tet's vertices disagree on
+// whether a node is seen, a shadow surface crosses the tet. The surface of the shadow that an
+// edge of an obstruction casts is a plane through the node, so per such (node, tet) the plane
+// through the node that best fits the points where the shadow crosses the tet's edges is
+// stored: each disagreeing edge (3 or 4) is bisected with exact visibility walks to 1e-7 of
+// its length, and the plane's normal is the consistently oriented mean of the cross products
+// of the crossings seen from the node (Newell's method, exact when they are coplanar with it).
+// A view ray then splits its segment in the tet exactly where it crosses that plane (one
+// division), and integrates only the lit part, with g from the seen vertices: the shadow's
+// side in the smoke stays as sharp as the plane, with no walk per view sample. Exact where one
+// obstruction edge casts the shadow through the tet; where two shadow planes meet inside one
+// tet (the shadow of an obstruction's corner), one plane stands for both. Wall shading
+// (surface nodes) keeps exact walks in mixed tets: a shadow on a wall stays exact
+// (view_direct.h).
 #include <cstdint>
 #include <vector>
 
@@ -66,7 +81,13 @@ public:
   }
   bool blocked(std::size_t node, std::int32_t vertex) const { return !(mean_extinction(node, vertex)[0] < 1e300); }
   double seconds() const { return seconds_; }
-  std::uint64_t walks() const { return std::uint64_t(nodes_.size()) * vertices_; }
+  std::uint64_t walks() const { return walks_; }
+
+  // The shadow plane of (scatter node, tet) where the tet's vertices disagree on visibility, or
+  // nullptr: its unit normal n (3 doubles); the plane passes through the node, and points with
+  // n . (x - node) > 0 see it.
+  const double* shadow_plane(std::size_t node, std::int32_t tet) const;
+  std::size_t shadow_tets() const { return plane_keys_.size(); }
 
 private:
   std::vector<LightNode> nodes_;
@@ -74,6 +95,11 @@ private:
   int bands_ = 0;
   std::size_t vertices_ = 0;
   double seconds_ = 0;
+  std::uint64_t walks_ = 0;
+  // Shadow planes: sorted keys node * tets + tet, their normals at plane_normals_[3 i].
+  std::size_t tets_ = 0;
+  std::vector<std::uint64_t> plane_keys_;
+  std::vector<double> plane_normals_;
 };
 
 }  // namespace vst::direct

@@ -184,23 +184,58 @@ BandSpectrum ViewDirect::in_scatter_path(const glm::dvec3& o, const glm::dvec3& 
       for (int k = 0; k < 4; ++k) lmax[k] = std::max(l0[k], l1[k]);
       const auto& tv = mesh_.tets[std::size_t(seg.tet)];
       const bool in_tet = node.tet == seg.tet;
-      int used = 0, blocked = 0;
-      for (int k = 0; k < 4; ++k)
+      int used = 0, blocked = 0, blocked_all = 0;
+      for (int k = 0; k < 4; ++k) {
+        const bool b = depth_.blocked(n, tv[std::size_t(k)]);
+        blocked_all += b ? 1 : 0;
         if (lmax[k] > kWeightFloor) {
           ++used;
-          blocked += depth_.blocked(n, tv[std::size_t(k)]) ? 1 : 0;
+          blocked += b ? 1 : 0;
         }
-      if (!in_tet && (used == 0 || blocked == used)) continue;
-      const bool exact = !in_tet && blocked > 0;
-      if (!in_tet && !exact)
-        for (int bd = 0; bd < nb; ++bd) {
-          g0[bd] = g1[bd] = 0;
-          for (int k = 0; k < 4; ++k) {
-            const double gv = depth_.mean_extinction(n, tv[std::size_t(k)])[bd];
-            if (l0[k] > kWeightFloor) g0[bd] += l0[k] * gv;
-            if (l1[k] > kWeightFloor) g1[bd] += l1[k] * gv;
+      }
+      // A shadow surface crossing the tet: the frame's shadow plane there (light_depth.h).
+      const bool mixed = blocked_all > 0 && blocked_all < 4;
+      const double* plane = in_tet || !mixed ? nullptr : depth_.shadow_plane(n, seg.tet);
+      if (!in_tet && !plane && (used == 0 || blocked == used)) continue;
+      require(in_tet || plane || blocked == 0, "ViewDirect: a mixed-visibility tet without its shadow plane");
+      // g from the seen vertices: g0/g1 and w0/w1 are the weighted sums and weights at both
+      // ends (affine in s); their ratio is g at a point. Where no seen vertex has weight on the
+      // segment (it runs along the blocked vertices' face), the mean of the seen vertices.
+      double w0 = 1, w1 = 1;
+      double g_mean[optics::kMaxBands] = {};
+      if (!in_tet) {
+        w0 = w1 = 0;
+        int seen = 0;
+        for (int bd = 0; bd < nb; ++bd) g0[bd] = g1[bd] = 0;
+        for (int k = 0; k < 4; ++k) {
+          if (depth_.blocked(n, tv[std::size_t(k)])) continue;
+          ++seen;
+          const double* gv = depth_.mean_extinction(n, tv[std::size_t(k)]);
+          const double a0 = l0[k] > kWeightFloor ? l0[k] : 0.0, a1 = l1[k] > kWeightFloor ? l1[k] : 0.0;
+          w0 += a0;
+          w1 += a1;
+          for (int bd = 0; bd < nb; ++bd) {
+            g0[bd] += a0 * gv[bd];
+            g1[bd] += a1 * gv[bd];
+            g_mean[bd] += gv[bd];
           }
         }
+        for (int bd = 0; bd < nb; ++bd) g_mean[bd] /= std::max(seen, 1);
+      }
+      // The lit part of the segment: where it is on the plane's seen side (one crossing).
+      double v0 = s0, v1 = s1;
+      if (plane) {
+        const glm::dvec3 pn(plane[0], plane[1], plane[2]);
+        const double side0 = glm::dot(pn, o - c), slope = glm::dot(pn, d);
+        if (slope == 0) {
+          if (!(side0 > 0)) continue;
+        } else {
+          const double cross = -side0 / slope;
+          if (slope > 0) v0 = std::max(v0, cross);
+          else v1 = std::min(v1, cross);
+        }
+        if (!(v1 > v0)) continue;
+      }
       const double inv_len = 1.0 / (seg.t1 - seg.t0);
       // Largest rate of optical depth along s (eye side beta, light side at most beta |dr/ds|).
       double beta_max = 0;
@@ -209,18 +244,28 @@ BandSpectrum ViewDirect::in_scatter_path(const glm::dvec3& o, const glm::dvec3& 
       // optical depth change of 0.5 (where the ray runs away from the node, u hardly moves while
       // the transmittances still fall: the far part of a ray), each by Gauss-Legendre.
       auto integrate = [&](double sa, double sb) {
-        const double ua = std::atan((sa - s_f) / h), ub = std::atan((sb - s_f) / h), dua = ub - ua;
+        // u = atan(alpha) at the ends; the width by one arctangent of the difference formula
+        // (tan(ub - ua) = (beta - alpha) / (1 + alpha beta), valid while the width is under pi/2).
+        const double alpha = (sa - s_f) / h, beta = (sb - s_f) / h, den = 1.0 + alpha * beta;
+        const double dua = den > 0 ? std::atan((beta - alpha) / den) : std::atan(beta) - std::atan(alpha);
         if (!(dua > 0)) return;
         const double dtau = 2.0 * beta_max * (sb - sa);
-        const int panels = std::max({1, int(std::ceil(dua / max_du)), int(std::ceil(dtau / 0.5))});
         const bool one_point = dua < 0.125 * max_du && dtau < 0.05;
+        const int panels = one_point ? 1 : std::max({1, int(std::ceil(dua / max_du)), int(std::ceil(dtau / 0.5))});
         const int q = one_point ? 1 : int(rule_.x.size());
         const double pw = dua / panels;
+        const double ua = one_point ? 0.0 : std::atan(alpha);
         for (int p = 0; p < panels; ++p)
           for (int k = 0; k < q; ++k) {
             const double xk = one_point ? 0.0 : rule_.x[std::size_t(k)], wk = one_point ? 2.0 : rule_.w[std::size_t(k)];
-            const double u = ua + pw * (p + 0.5 * (1.0 + xk));
-            const double s = std::clamp(s_f + h * std::tan(u), sa, sb);
+            double s;
+            if (one_point) {
+              // The angle bisector: tan((ua + ub) / 2) = (sin ua + sin ub) / (cos ua + cos ub).
+              const double ca = 1.0 / std::sqrt(1.0 + alpha * alpha), cb = 1.0 / std::sqrt(1.0 + beta * beta);
+              s = std::clamp(s_f + h * (alpha * ca + beta * cb) / (ca + cb), sa, sb);
+            } else {
+              s = std::clamp(s_f + h * std::tan(ua + pw * (p + 0.5 * (1.0 + xk))), sa, sb);
+            }
             const glm::dvec3 x = o + s * d, v = c - x;
             const double r = glm::length(v);
             if (!(r > 0)) continue;
@@ -229,12 +274,11 @@ BandSpectrum ViewDirect::in_scatter_path(const glm::dvec3& o, const glm::dvec3& 
             const double f = (s - seg.t0) * inv_len;
             if (in_tet) {
               for (int bd = 0; bd < nb; ++bd) T[bd] = medium_.extinction(seg.tet, bd) * r;  // depths
-            } else if (exact) {
-              exact_walks_.fetch_add(1, std::memory_order_relaxed);
-              const BandSpectrum t = transmittance_.along(ScenePoint{x, seg.tet, -1}, wi, r);
-              for (int bd = 0; bd < nb; ++bd) T[bd] = t[bd] > 0 ? -std::log(t[bd]) : 1e300;
             } else {
-              for (int bd = 0; bd < nb; ++bd) T[bd] = (g0[bd] + f * (g1[bd] - g0[bd])) * r;
+              // Seen-vertex mean extinction at x (light_depth.h): their weighted sum over their weight.
+              const double wx = w0 + f * (w1 - w0);
+              for (int bd = 0; bd < nb; ++bd)
+                T[bd] = (wx > kWeightFloor ? (g0[bd] + f * (g1[bd] - g0[bd])) / wx : g_mean[bd]) * r;  // depths
             }
             // ds = r^2 / h du: the source's 1/r^2 cancels, the weight is (pw / 2) w_k / h.
             const double w = 0.5 * pw * wk / h;
@@ -247,31 +291,7 @@ BandSpectrum ViewDirect::in_scatter_path(const glm::dvec3& o, const glm::dvec3& 
             }
           }
       };
-      if (!exact) {
-        integrate(s0, s1);
-        continue;
-      }
-      // Mixed visibility: a shadow edge may cross the segment. Visibility at both ends by exact
-      // walks; where they differ, 10 bisection steps put the edge within 1e-3 of the segment
-      // and each side is integrated on its own, so the edge is not smeared over a panel.
-      auto visible = [&](double s) {
-        const glm::dvec3 x = o + s * d, v = c - x;
-        const double r = glm::length(v);
-        exact_walks_.fetch_add(1, std::memory_order_relaxed);
-        return r > 0 && transmittance_.visible(ScenePoint{x, seg.tet, -1}, v / r, r);
-      };
-      const bool va = visible(s0), vb = visible(s1);
-      if (va == vb) {
-        integrate(s0, s1);
-        continue;
-      }
-      double lo = s0, hi = s1;
-      for (int it = 0; it < 10; ++it) {
-        const double mid = 0.5 * (lo + hi);
-        (visible(mid) == va ? lo : hi) = mid;
-      }
-      integrate(s0, 0.5 * (lo + hi));
-      integrate(0.5 * (lo + hi), s1);
+      integrate(v0, v1);
     }
   }
   return sum;

@@ -18,9 +18,12 @@
 // |---------------------------------------------|----------------------------------------------|
 // | the node lies in tet k                      | e^{-beta_k r} (exact: one straight chord)    |
 // | every vertex of k (weight > 1e-12) sees n   | e^{-g(x) r}, g barycentric from the vertices |
-// | some vertex blocked (a shadow edge crosses) | an exact shadow walk (Transmittance::along)  |
-// The wall hit uses the same three cases on its tet (the vertex off the face has weight 0), so
-// shadows stay as sharp as the exact walks that draw them.
+// | some vertex blocked (a shadow edge crosses) | single scattering: V e^{-g r} on the tet's   |
+// |                                             | order-m lattice (light_depth.h), at least m  |
+// |                                             | panels per segment; wall hit: an exact walk  |
+// |                                             | (Transmittance::along)                       |
+// So a shadow on a wall is as sharp as the exact walk that draws it, and a shadow edge in the
+// smoke (a light shaft's side) is resolved to 1/m of the tet size with no walk per view ray.
 // Limits: a shadow that falls wholly between a tet's vertices (an obstruction smaller than the
 // tets around it), or light that reaches a tet all of whose vertices are blocked (a slit
 // narrower than the tets), is missed; the mesher's refinement near obstructions keeps those rare.
@@ -53,7 +56,7 @@ public:
   // Direct irradiance (lx) on the plane of unit `normal` at x (x.tet: the tet the view ray
   // ended in; x.boundary_face: the wall face), from the surface nodes.
   BandSpectrum irradiance(const ScenePoint& x, const glm::dvec3& normal) const;
-  // Shadow walks taken in mixed-visibility tets so far (a figure for the log).
+  // Shadow walks taken for wall hits in mixed-visibility tets so far (a figure for the log).
   std::uint64_t exact_walks() const;
 
 private:

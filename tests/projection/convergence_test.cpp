@@ -18,41 +18,19 @@
 namespace vst::projection {
 namespace {
 
-struct ScatterScene {
-  testing::BoxScene s;
-  optics::BandSet bands = optics::BandSet::rgb();
-  std::unique_ptr<mesh::TetWalker> walker;
-  direct::MediumOptics medium;
-  direct::SceneLights lights;
-  std::unique_ptr<direct::DirectLight> engine;
-  std::unique_ptr<SurfaceShading> surfaces;
-  std::unique_ptr<Gatherer> gatherer;
-};
+using ScatterScene = testing::LitBoxScene;
 
 std::unique_ptr<ScatterScene> make_scene() {
-  auto sc = std::make_unique<ScatterScene>();
   testing::BoxSceneOptions o;
   o.cells = {6, 3, 3};
   o.size = {2, 1, 1};
   o.extinction = 0.6;
   o.albedo = 0.8;
-  sc->s = testing::make_box_scene(o);  // black walls: the image is the single-scattered beam
-  sc->walker = std::make_unique<mesh::TetWalker>(sc->s.file.mesh);
-  sc->medium = direct::MediumOptics::from_mesh_file(sc->s.file, 0, sc->s.c.medium, sc->bands);
-  // Out of the camera's view: a point light seen through a scattering medium makes the pixel
-  // around it an estimator of infinite variance (the in-scatter integral ~ 1/D, D the distance of
-  // the ray from the light), which no estimator converges as spp^-1/2 for.
-  sc->lights.add(
-      std::make_unique<lights::PointLight>("bulb", glm::dvec3(0.35, 0.45, 0.9), 100.0, sc->bands.emission(Rgb(1.0), 1.0)));
-  sc->engine = std::make_unique<direct::DirectLight>(*sc->walker, sc->medium, sc->lights);
-  sc->surfaces = std::make_unique<SurfaceShading>(sc->s.c, sc->s.file, sc->bands);
-  GatherScene g;
-  g.walker = sc->walker.get();
-  g.medium = &sc->medium;
-  g.surfaces = sc->surfaces.get();
-  g.direct = sc->engine.get();
-  sc->gatherer = std::make_unique<Gatherer>(g);
-  return sc;
+  // Black walls: the image is the single-scattered beam. The lamp is out of the camera's view:
+  // a point light seen through a scattering medium makes the pixel around it an estimator of
+  // infinite variance (the in-scatter integral ~ 1/D, D the distance of the ray from the
+  // light), which no estimator converges as spp^-1/2 for.
+  return testing::make_lit_box_scene(testing::make_box_scene(o), glm::dvec3(0.35, 0.45, 0.9), 100.0);
 }
 
 std::vector<double> render_y(const ScatterScene& sc, int spp, std::uint64_t frame_seed = 0) {
@@ -63,7 +41,7 @@ std::vector<double> render_y(const ScatterScene& sc, int spp, std::uint64_t fram
   RenderOptions ro;
   ro.frame_seed = frame_seed;
   ro.frame_label = "frame 0";
-  RenderResult r = render(cam, *sc.gatherer, sc.walker->locate(c.position), ro, nullptr);
+  RenderResult r = render(cam, *sc.stochastic, sc.walker->locate(c.position), ro, nullptr);
   return r.image.luminance(sc.bands);
 }
 

@@ -20,21 +20,9 @@
 namespace vst::projection {
 namespace {
 
-struct Scene {
-  testing::BoxScene s;
-  optics::BandSet bands = optics::BandSet::rgb();
-  std::unique_ptr<mesh::TetWalker> walker;
-  direct::MediumOptics medium;
-  direct::SceneLights lights;
-  std::unique_ptr<direct::DirectLight> engine;
-  std::unique_ptr<direct::LightDepth> depth;
-  std::unique_ptr<direct::ViewDirect> view;
-  std::unique_ptr<SurfaceShading> surfaces;
-  std::unique_ptr<Gatherer> stochastic, deterministic;
-};
+using Scene = testing::LitBoxScene;
 
 std::unique_ptr<Scene> make_scene() {
-  auto sc = std::make_unique<Scene>();
   testing::BoxSceneOptions o;
   o.cells = {10, 4, 4};
   o.size = {4, 1.2, 1.6};
@@ -42,31 +30,15 @@ std::unique_ptr<Scene> make_scene() {
   o.albedo = 0.75;
   o.asymmetry = 0.5;
   o.node_jitter = 0.2;  // irregular tets
-  sc->s = testing::make_box_scene(o);
+  testing::BoxScene s = testing::make_box_scene(o);
   Material grey;
   grey.name = "grey";
   grey.reflectance = Rgb(0.5);
-  const int m = testing::add_material(sc->s, grey);
-  testing::set_wall_material(sc->s, 2, 0.0, m);  // floor
-  testing::set_wall_material(sc->s, 1, 1.2, m);  // side wall
-  testing::set_wall_material(sc->s, 0, 4.0, m);  // end wall
-  sc->walker = std::make_unique<mesh::TetWalker>(sc->s.file.mesh);
-  sc->medium = direct::MediumOptics::from_mesh_file(sc->s.file, 0, sc->s.c.medium, sc->bands);
-  sc->lights.add(
-      std::make_unique<lights::PointLight>("lamp", glm::dvec3(1.6, 0.6, 1.3), 8.0, sc->bands.emission(Rgb(1.0), 1.0)));
-  sc->engine = std::make_unique<direct::DirectLight>(*sc->walker, sc->medium, sc->lights);
-  sc->depth = std::make_unique<direct::LightDepth>(*sc->walker, sc->medium, sc->lights);
-  sc->view = std::make_unique<direct::ViewDirect>(*sc->walker, sc->medium, sc->lights, *sc->depth);
-  sc->surfaces = std::make_unique<SurfaceShading>(sc->s.c, sc->s.file, sc->bands);
-  GatherScene g;
-  g.walker = sc->walker.get();
-  g.medium = &sc->medium;
-  g.surfaces = sc->surfaces.get();
-  g.direct = sc->engine.get();
-  sc->stochastic = std::make_unique<Gatherer>(g);
-  g.view_direct = sc->view.get();
-  sc->deterministic = std::make_unique<Gatherer>(g);
-  return sc;
+  const int m = testing::add_material(s, grey);
+  testing::set_wall_material(s, 2, 0.0, m);  // floor
+  testing::set_wall_material(s, 1, 1.2, m);  // side wall
+  testing::set_wall_material(s, 0, 4.0, m);  // end wall
+  return testing::make_lit_box_scene(std::move(s), glm::dvec3(1.6, 0.6, 1.3), 8.0);
 }
 
 constexpr int kW = 48, kH = 27;

@@ -4,6 +4,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "solver/lights/point_light.h"
+
 namespace vst::projection::testing {
 
 BoxScene make_box_scene(const BoxSceneOptions& o) {
@@ -96,6 +98,27 @@ Camera pinhole(const std::string& name, glm::dvec3 position, glm::dvec3 look_at,
   c.resolution = {w, h};
   c.samples_per_pixel = spp;
   return c;
+}
+
+std::unique_ptr<LitBoxScene> make_lit_box_scene(BoxScene s, const glm::dvec3& lamp, double intensity) {
+  auto sc = std::make_unique<LitBoxScene>();
+  sc->s = std::move(s);
+  sc->walker = std::make_unique<mesh::TetWalker>(sc->s.file.mesh);
+  sc->medium = direct::MediumOptics::from_mesh_file(sc->s.file, 0, sc->s.c.medium, sc->bands);
+  sc->lights.add(std::make_unique<lights::PointLight>("lamp", lamp, intensity, sc->bands.emission(Rgb(1.0), 1.0)));
+  sc->engine = std::make_unique<direct::DirectLight>(*sc->walker, sc->medium, sc->lights);
+  sc->depth = std::make_unique<direct::LightDepth>(*sc->walker, sc->medium, sc->lights);
+  sc->view = std::make_unique<direct::ViewDirect>(*sc->walker, sc->medium, sc->lights, *sc->depth);
+  sc->surfaces = std::make_unique<SurfaceShading>(sc->s.c, sc->s.file, sc->bands);
+  GatherScene g;
+  g.walker = sc->walker.get();
+  g.medium = &sc->medium;
+  g.surfaces = sc->surfaces.get();
+  g.direct = sc->engine.get();
+  sc->stochastic = std::make_unique<Gatherer>(g);
+  g.view_direct = sc->view.get();
+  sc->deterministic = std::make_unique<Gatherer>(g);
+  return sc;
 }
 
 }  // namespace vst::projection::testing

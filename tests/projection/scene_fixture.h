@@ -3,10 +3,15 @@
 // (tests/mesh/field/structured_mesh.h) with a Case and a MeshFile around it, materials per wall
 // plane, optional [[surface]] regions cut out of a wall, and a homogeneous medium stored as
 // extinction (1/m) in one frame.
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "core/case.h"
+#include "projection/gather.h"
+#include "solver/direct/direct_light.h"
+#include "solver/direct/light_depth.h"
+#include "solver/direct/view_direct.h"
 #include "mesh/io/mesh_file.h"
 #include "tests/mesh/field/structured_mesh.h"
 
@@ -41,6 +46,23 @@ void set_wall_material(BoxScene& s, int axis, double coordinate, int material);
 // a patch carrying it made of the boundary faces whose centroid lies inside the rectangle.
 // Returns the region index.
 int add_region(BoxScene& s, const std::string& name, const glm::dvec3& lo, const glm::dvec3& hi, int material);
+
+// A box scene lit by one isotropic white point light, with everything a view needs: the
+// stochastic gatherer (DirectLight) and the deterministic one (LightDepth + ViewDirect).
+struct LitBoxScene {
+  BoxScene s;
+  optics::BandSet bands = optics::BandSet::rgb();
+  std::unique_ptr<mesh::TetWalker> walker;
+  direct::MediumOptics medium;
+  direct::SceneLights lights;
+  std::unique_ptr<direct::DirectLight> engine;
+  std::unique_ptr<direct::LightDepth> depth;
+  std::unique_ptr<direct::ViewDirect> view;
+  std::unique_ptr<SurfaceShading> surfaces;
+  std::unique_ptr<Gatherer> stochastic, deterministic;
+};
+// intensity: cd (white, rgb bands).
+std::unique_ptr<LitBoxScene> make_lit_box_scene(BoxScene s, const glm::dvec3& lamp, double intensity);
 
 Camera pinhole(const std::string& name, glm::dvec3 position, glm::dvec3 look_at, double fov, int w, int h, int spp);
 

@@ -21,3 +21,10 @@ vst_test(projection_sign_history_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/sign_his
 # Deterministic projection (issue 16): sets the OpenMP thread count itself.
 vst_test(projection_deterministic_view_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/deterministic_view_test.cpp
          ${VST_PROJECTION_TEST_UTIL} LIBS vst_projection OpenMP::OpenMP_CXX LABELS unit)
+# The cost of one more view (issue 16), deterministic against stochastic: not a ctest.
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(projection_view_benchmark ${CMAKE_CURRENT_LIST_DIR}/view_benchmark.cpp ${VST_PROJECTION_TEST_UTIL})
+  target_link_libraries(projection_view_benchmark PRIVATE vst_projection benchmark::benchmark OpenMP::OpenMP_CXX vst_warnings)
+  target_include_directories(projection_view_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
+endif()

@@ -152,12 +152,15 @@ TEST(ViewDirect, ShadowOfAnObstructionMatchesExactShadowWalks) {
       reference(sc.medium, path, o, d, c, 100.0, 40000,
                 [&](const glm::dvec3&, const glm::dvec3&, double r, std::int32_t) { return std::exp(-0.4 * r); });
   const double got = vd.in_scatter_path(o, d, path)[0];
-  std::printf("shadowed: reference %.8g (unshadowed %.8g), deterministic %.8g, rel %.2e, %llu exact walks\n", ref, lit, got,
-              got / ref - 1, static_cast<unsigned long long>(vd.exact_walks()));
+  std::printf("shadowed: reference %.8g (unshadowed %.8g), deterministic %.8g, rel %.2e, %zu shadow-plane tets, %llu "
+              "exact walks\n",
+              ref, lit, got, got / ref - 1, depth.shadow_tets(), static_cast<unsigned long long>(vd.exact_walks()));
   ASSERT_LT(ref, 0.9 * lit);  // the block does shade part of the ray
   ASSERT_GT(ref, 0.02 * lit);
-  EXPECT_GT(vd.exact_walks(), 0u);
-  EXPECT_LT(std::abs(got / ref - 1), 5e-3);
+  // The shadow's side in the smoke comes from the frame's shadow planes: no walk per view ray.
+  EXPECT_GT(depth.shadow_tets(), 0u);
+  EXPECT_EQ(vd.exact_walks(), 0u);
+  EXPECT_LT(std::abs(got / ref - 1), 1e-3);
 
   // Wall irradiance: every boundary face's centroid against the exact formula (one shadow walk).
   const DirectLight dl(sc.walker, sc.medium, sc.lights);
