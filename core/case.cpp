@@ -387,6 +387,7 @@ OutputSettings read_output(TableReader r, const fs::path& folder) {
   o.gif = r.boolean("gif", o.gif);
   o.gif_fps = int(r.integer("gif_fps", o.gif_fps, 1, 100));
   o.overwrite = r.boolean("overwrite", o.overwrite);
+  o.compression = int(r.integer("compression", o.compression, 0, 9));
   r.finish();
   return o;
 }

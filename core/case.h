@@ -208,6 +208,10 @@ struct OutputSettings {
   bool gif = false;        // an animated GIF per camera over the frames (images/CAMERA.gif)
   int gif_fps = 2;         // frames per second of that animation
   bool overwrite = false;  // rerunning into an existing output folder is explicit
+  // Deflate level of mesh.h5 and solution.h5, 0 (off: chunks and checksums only) to 9. The
+  // default is mesh::h5::kDefaultDeflateLevel (mesh/io/hdf5_util.h says why; a test holds
+  // them equal).
+  int compression = 1;
   SourceLocation where;
 };
 

@@ -1,5 +1,6 @@
 #pragma once
-// Internal to the HDF5 adapters (mesh/io/*.cpp, solver/stage/solution_file.cpp): RAII handles and checked read/write helpers over the HDF5 C API.
+// Internal to the HDF5 adapters (mesh/io/*.cpp, solver/stage/solution_file.cpp): RAII handles and checked read/write
+// helpers over the HDF5 C API (hdf5_util.cpp reads, hdf5_writer.cpp writes).
 // Never include this from a public header (DESIGN.md: HDF5 types stay in .cpp adapters).
 //
 // Every failure becomes vst::Error: InputFile for readers (message names the dataset or
@@ -8,6 +9,7 @@
 // internals; we translate the failure into one sentence about the user's file instead.
 #include <hdf5.h>
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -64,6 +66,9 @@ using Datatype = Handle<H5Tclose>;
 using Attribute = Handle<H5Aclose>;
 using PropertyList = Handle<H5Pclose>;
 
+// File access properties of every reader and writer: file locking where the file system has it.
+PropertyList locking_access_properties();
+
 // ---------------------------------------------------------------------------------------------
 // Reading. `file` is the path used in error locations.
 
@@ -79,6 +84,9 @@ struct Reader {
   [[noreturn]] void fail(const std::string& message) const;
 
   bool has_link(const std::string& name) const;  // "/a/b": every component must exist
+  // Refuses a dataset stored with a (mandatory) filter this HDF5 library cannot decode, naming
+  // it, rather than failing later as "damaged". Called by open_dataset.
+  void require_filters(const Dataset& ds, const std::string& name) const;
   // Opens a dataset, checks its type class and rank, returns its dimensions.
   Dataset open_dataset(const std::string& name, Kind kind, int rank, std::vector<hsize_t>& dims) const;
   // Whole dataset, checked: rank and, where expected[i] >= 0, each dimension.
@@ -100,22 +108,57 @@ struct Reader {
 
 // ---------------------------------------------------------------------------------------------
 // Writing. Every helper throws vst::Error(Io) naming `path` and the object on failure.
+//
+// Every non-empty dataset is chunked (whole trailing rows, up to kChunkBytes of them) and
+// filtered, in this order on write (reverse on read):
+//
+// | filter      | when                  | why                                                      |
+// |-------------|-----------------------|----------------------------------------------------------|
+// | shuffle     | deflate_level > 0     | groups the bytes of equal significance: exponents and    |
+// |             |                       | high mantissa bytes of smooth fields become long runs    |
+// | deflate     | deflate_level > 0     | zlib, in every Debian libhdf5 build (no szip/optional    |
+// |             |                       | filters: a file must open wherever HDF5 does)            |
+// | Fletcher-32 | always                | last, so a damaged chunk fails its checksum before       |
+// |             |                       | inflate sees it                                          |
+
+// Default deflate level of mesh.h5 and solution.h5 ([output] compression). Measured on the
+// corridor's solution (docs/file-formats.md, "Size"): level 1 gives nearly all of the size
+// that levels 2-4 give (within a few per cent) at the lowest write time; 6-9 buy almost
+// nothing more and write several times slower.
+inline constexpr int kDefaultDeflateLevel = 1;
+// Raw bytes per chunk, at most (unless one row is larger): 1 MiB is HDF5's default chunk
+// cache, so a reader taking a dataset piecewise (h5py slices) inflates each chunk once, and it
+// is well past deflate's 32 KiB window, so larger chunks would compress no better.
+inline constexpr std::size_t kChunkBytes = std::size_t(1) << 20;
+
+// How a real dataset is stored: Float64 keeps every bit; Float32 rounds each value to nearest
+// (relative error <= 2^-24 = 6e-8), for fields only viewed or projected (the caller says why).
+enum class RealStorage { Float64, Float32 };
+
+// The value a Float32 dataset gives back for `v` (what the file holds, read as double).
+inline double float32_rounded(double v) { return double(static_cast<float>(v)); }
 
 struct Writer {
   File file;
-  std::string path;  // for messages
+  std::string path;                          // for messages
+  int deflate_level = kDefaultDeflateLevel;  // of every dataset written; 0: chunks and checksums only
 
   // Creates (truncates) the file with the HDF5 1.8 object format so that older readers
   // (ParaView builds, h5py) open it, and so that groups may use dense attribute storage.
   // Strings (datasets and attributes) are written as fixed-length UTF-8 (see the .cpp).
   // `display_path` (default: file_path) is the name errors give: the destination, when
-  // file_path is the temporary that write_atomically renames into place.
-  explicit Writer(const std::string& file_path, const std::string& display_path = {});
+  // file_path is the temporary that write_atomically renames into place. `deflate_level`
+  // 0 (checksums only) .. 9; Io error if deflate is wanted and this HDF5 library lacks it.
+  explicit Writer(const std::string& file_path, const std::string& display_path = {},
+                  int deflate_level = kDefaultDeflateLevel);
 
   [[noreturn]] void fail(const std::string& message) const;
 
   void create_group(const std::string& name, bool dense_attributes = false);
-  void write_reals(const std::string& name, const std::vector<hsize_t>& dims, const double* data);
+  // Float32: every value must lie within float's range (a finite double that would become
+  // infinite is an Internal error: a bug, not a disk problem).
+  void write_reals(const std::string& name, const std::vector<hsize_t>& dims, const double* data,
+                   RealStorage storage = RealStorage::Float64);
   void write_int32(const std::string& name, const std::vector<hsize_t>& dims, const std::int32_t* data);
   void write_uint8(const std::string& name, const std::vector<hsize_t>& dims, const std::uint8_t* data);
   // Rank-r dataset written one leading-index slab at a time (frames stored as separate vectors).

@@ -19,9 +19,9 @@ namespace {
 // ---------------------------------------------------------------------------------------------
 // Writing
 
-void write_h5(const std::string& tmp, const std::string& final_path, const MeshFile& m) {
+void write_h5(const std::string& tmp, const std::string& final_path, const MeshFile& m, int compression) {
   const TetMesh& t = m.mesh;
-  h5::Writer w(tmp, final_path);
+  h5::Writer w(tmp, final_path, compression);
   w.write_string_attribute("/", "format", kFormatName);
   w.write_integer_attribute("/", "format_version", kFormatVersion);
 
@@ -180,7 +180,7 @@ MeshFile read_h5(const fs::path& path) {
 
 }  // namespace
 
-void write_mesh_file(const fs::path& folder, const MeshFile& m) {
+void write_mesh_file(const fs::path& folder, const MeshFile& m, int compression) {
   // Refuse inconsistent input before touching the disk: the reader would reject the file.
   if (const auto problem = find_layout_problem(m))
     throw Error(ErrorCategory::Internal, "refusing to write an inconsistent mesh file: " + *problem,
@@ -196,7 +196,7 @@ void write_mesh_file(const fs::path& folder, const MeshFile& m) {
     // The .h5 is complete (closed, flushed) before the .xdmf is placed, and the .h5 is renamed
     // right after: a reader never finds an .xdmf without its data except in the instant between.
     write_atomically(h5_path, [&](const fs::path& tmp) {
-      write_h5(tmp.string(), h5_path.string(), m);
+      write_h5(tmp.string(), h5_path.string(), m, compression);
       write_text_atomically(xdmf_path, xdmf);
       xdmf_placed = true;
     });

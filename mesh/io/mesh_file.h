@@ -31,8 +31,10 @@ struct MeshFile {
 // Writes mesh.h5 and mesh.xdmf (atomically: temporary name, then rename) into `folder`,
 // creating it if needed. Inconsistent data (sizes, indices out of range, negative or
 // non-finite medium) is refused with vst::Error(Internal) before anything is written;
-// a failure to write is vst::Error(Io).
-void write_mesh_file(const std::filesystem::path& folder, const MeshFile& m);
+// a failure to write is vst::Error(Io). `compression`: deflate level 0 (off) .. 9 ([output]
+// compression); lossless, every dataset keeps its type (the solver re-reads all of them).
+void write_mesh_file(const std::filesystem::path& folder, const MeshFile& m,
+                     int compression = OutputSettings{}.compression);
 
 // Reads mesh.h5; throws vst::Error(InputFile) naming the file and dataset on any problem.
 MeshFile read_mesh_file(const std::filesystem::path& h5_path);

@@ -293,7 +293,7 @@ fs::path run_mesh_stage(const Case& c, const fs::path& out_dir, ProgressSink* pr
   refuse_overwrite_of_inputs(h5, c.input_files());
   {
     ProgressStep step(progress, "writing " + h5.string());
-    write_mesh_file(out_dir, m);
+    write_mesh_file(out_dir, m, c.output.compression);
   }
   spdlog::info("wrote {} and {}", h5.string(), (out_dir / "mesh.xdmf").string());
   return h5;

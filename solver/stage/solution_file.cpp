@@ -20,6 +20,8 @@ constexpr const char* kH5Name = "solution.h5";
 constexpr const char* kXdmfName = "solution.xdmf";
 constexpr const char* kFormat = "vst-solution";
 constexpr int kFormatVersion = 1;
+// Per-tet fields: float32 (solution_file.h says why); per-patch fields and everything else f64.
+constexpr auto kTetStorage = mesh::h5::RealStorage::Float32;
 
 std::string frame_group(std::size_t f) {
   char name[32];
@@ -43,6 +45,7 @@ void fnv(std::uint64_t& h, const void* data, std::size_t n) {
 // boundary face E and L_indirect (F), expanded from patches.
 void write_view(mesh::h5::Writer& w, const std::string& g, const Solution& sol, const FrameSolution& f,
                 const mesh::TetMesh& mesh, const std::vector<std::string>& names) {
+  constexpr auto f32 = mesh::h5::RealStorage::Float32;
   w.create_group(g + "/view");
   const std::size_t M = sol.num_tets(), F = mesh.boundary_faces.size(), nb = std::size_t(sol.num_bands());
   const std::size_t K = std::size_t(sol.sh_coefficients());
@@ -51,25 +54,26 @@ void write_view(mesh::h5::Writer& w, const std::string& g, const Solution& sol, 
     const std::string n = safe_name(names[b]);
     a.assign(M, 0);
     for (std::size_t t = 0; t < M; ++t) a[t] = f.tet_fluence[t * nb + b];
-    w.write_reals(g + "/view/G_" + n, {M}, a.data());
+    w.write_reals(g + "/view/G_" + n, {M}, a.data(), f32);
     // j averaged over directions: c_0 Y_00 = c_0 / sqrt(4 pi).
     for (std::size_t t = 0; t < M; ++t) a[t] = f.tet_source[(t * nb + b) * K] / std::sqrt(4.0 * std::numbers::pi);
-    w.write_reals(g + "/view/source_" + n, {M}, a.data());
+    w.write_reals(g + "/view/source_" + n, {M}, a.data(), f32);
     q.assign(M * 3, 0);
     for (std::size_t t = 0; t < M; ++t)
       for (std::size_t k = 0; k < 3; ++k) q[t * 3 + k] = f.tet_flux[(t * nb + b) * 3 + k];
-    w.write_reals(g + "/view/q_" + n, {M, 3}, q.data());
+    w.write_reals(g + "/view/q_" + n, {M, 3}, q.data(), f32);
     a.assign(F, 0);
     for (std::size_t i = 0; i < F; ++i) a[i] = f.patch_irradiance[std::size_t(mesh.boundary_face_patch[i]) * nb + b];
-    w.write_reals(g + "/view/E_" + n, {F}, a.data());
+    w.write_reals(g + "/view/E_" + n, {F}, a.data(), f32);
     for (std::size_t i = 0; i < F; ++i) a[i] = f.patch_radiance[std::size_t(mesh.boundary_face_patch[i]) * nb + b];
-    w.write_reals(g + "/view/L_indirect_" + n, {F}, a.data());
+    w.write_reals(g + "/view/L_indirect_" + n, {F}, a.data(), f32);
   }
 }
 
-void write_h5(const std::string& tmp, const std::string& display, const SolutionFile& s, const mesh::MeshFile& m) {
+void write_h5(const std::string& tmp, const std::string& display, const SolutionFile& s, const mesh::MeshFile& m,
+              int compression) {
   const Solution& sol = s.solution;
-  mesh::h5::Writer w(tmp, display);
+  mesh::h5::Writer w(tmp, display, compression);
   w.write_string_attribute("/", "format", kFormat);
   w.write_integer_attribute("/", "format_version", kFormatVersion);
   w.write_string_attribute("/", "method", sol.method());
@@ -94,9 +98,9 @@ void write_h5(const std::string& tmp, const std::string& display, const Solution
     w.write_real_attribute(g, "time", f.time);
     w.write_reals(g + "/patch_radiance", {P, nb}, f.patch_radiance.data());
     w.write_reals(g + "/patch_irradiance", {P, nb}, f.patch_irradiance.data());
-    w.write_reals(g + "/tet_source", {M, nb, K}, f.tet_source.data());
-    w.write_reals(g + "/tet_fluence", {M, nb}, f.tet_fluence.data());
-    w.write_reals(g + "/tet_flux", {M, nb, 3}, f.tet_flux.data());
+    w.write_reals(g + "/tet_source", {M, nb, K}, f.tet_source.data(), kTetStorage);
+    w.write_reals(g + "/tet_fluence", {M, nb}, f.tet_fluence.data(), kTetStorage);
+    w.write_reals(g + "/tet_flux", {M, nb, 3}, f.tet_flux.data(), kTetStorage);
     write_view(w, g, sol, f, m.mesh, s.band_names);
     if (fi < s.reports.size()) {
       const FrameReport& r = s.reports[fi];
@@ -122,8 +126,9 @@ void write_h5(const std::string& tmp, const std::string& display, const Solution
   w.close();
 }
 
+// The view datasets are float32 (the table in solution_file.h).
 std::string data_item(const std::string& file, const std::string& dataset, const std::string& dims) {
-  return "<DataItem Dimensions=\"" + dims + "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" + file + ":" +
+  return "<DataItem Dimensions=\"" + dims + "\" NumberType=\"Float\" Precision=\"4\" Format=\"HDF\">" + file + ":" +
       dataset + "</DataItem>";
 }
 
@@ -191,7 +196,14 @@ std::string mesh_fingerprint(const mesh::TetMesh& m) {
   return buf;
 }
 
-void write_solution_file(const fs::path& folder, const SolutionFile& s, const mesh::MeshFile& m) {
+void round_to_stored_precision(Solution& s) {
+  static_assert(kTetStorage == mesh::h5::RealStorage::Float32, "round what is stored as float32");
+  for (FrameSolution& f : s.frames)
+    for (std::vector<double>* v : {&f.tet_source, &f.tet_fluence, &f.tet_flux})
+      for (double& x : *v) x = mesh::h5::float32_rounded(x);
+}
+
+void write_solution_file(const fs::path& folder, const SolutionFile& s, const mesh::MeshFile& m, int compression) {
   s.solution.validate();
   require(s.band_names.size() == std::size_t(s.solution.num_bands()), "solution file: one name per band");
   require(s.solution.num_tets() == m.mesh.num_tets() && s.solution.num_patches() == m.mesh.patches.size(),
@@ -202,7 +214,7 @@ void write_solution_file(const fs::path& folder, const SolutionFile& s, const me
   bool xdmf_placed = false;
   try {
     write_atomically(h5_path, [&](const fs::path& tmp) {
-      write_h5(tmp.string(), h5_path.string(), s, m);
+      write_h5(tmp.string(), h5_path.string(), s, m, compression);
       write_text_atomically(xdmf_path, xdmf);
       xdmf_placed = true;
     });

@@ -12,17 +12,34 @@
 // | /times                         | T f64                 | s        | one per frame                        |
 // | /frame_NNNN/patch_radiance     | P x B f64             | cd/m^2   | indirect reflected radiance          |
 // | /frame_NNNN/patch_irradiance   | P x B f64             | lx       | total incident E                     |
-// | /frame_NNNN/tet_source         | M x B x K f64         | cd/m^3   | SH coefficients of j (solution.h)    |
-// | /frame_NNNN/tet_fluence        | M x B f64             | lx       | total G                              |
-// | /frame_NNNN/tet_flux           | M x B x 3 f64         | lx       | total q                              |
+// | /frame_NNNN/tet_source         | M x B x K f32         | cd/m^3   | SH coefficients of j (solution.h)    |
+// | /frame_NNNN/tet_fluence        | M x B f32             | lx       | total G                              |
+// | /frame_NNNN/tet_flux           | M x B x 3 f32         | lx       | total q                              |
 // | /frame_NNNN/view/*             | per band M, M x 3, F  |          | the same per band, boundary values   |
-// |                                |                       |          | per face: for ParaView only          |
+// |                                | f32                   |          | per face: for ParaView only          |
 // | /frame_NNNN attrs              | iterations, residual, converged, energy_rel_error, balance_limit, seconds ... |
 // | /frame_NNNN/unconverged        | strings               |          | why it did not converge (per band)   |
 // | /frame_NNNN/balance/*          | B f64 each            | lm (W)   | source, absorbed_walls, absorbed_gas,|
 // |                                |                       |          | escaped (collided field)             |
 // | /frame_NNNN/left_out           | strings               |          | what the scene did not need          |
 // | /provenance attrs              | strings               |          | case hash, settings, versions        |
+//
+// Precision (docs/file-formats.md, "Size"): what scales with the tet count is stored as f32,
+// the rest keeps every bit.
+//
+// | stored as | what                              | why                                           |
+// |-----------|-----------------------------------|-----------------------------------------------|
+// | f32       | tet_source, tet_fluence, tet_flux,| rounding is 6e-8 relative: below the solver's |
+// |           | view/*                            | default tolerance (1e-6), the Monte Carlo     |
+// |           |                                   | noise of a view, and the float32 EXR pixels   |
+// |           |                                   | the projection writes; nothing re-reads them  |
+// |           |                                   | to iterate. 97 % of the bytes.                |
+// | f64       | times, patch_*, balance/*,        | exact: times select frames; patch fields are  |
+// |           | attributes (residuals, balances)  | P x B (P << M), so rounding them saves nothing|
+//
+// Every dataset is chunked, shuffled and deflated (level `compression`, mesh/io/hdf5_util.h).
+// The reader takes f32 and f64 alike (HDF5 converts to double exactly), so files of earlier
+// VST builds (all f64, uncompressed) still read.
 //
 // solution.xdmf: a temporal collection; per frame the tets (G, q, isotropic source per band)
 // and the boundary triangles (E, L_indirect per band), geometry from mesh.h5 beside it.
@@ -62,9 +79,15 @@ struct SolutionFile {
 // Counts and a 64-bit FNV-1a hash of points, tets and patch assignment: "same mesh" check.
 std::string mesh_fingerprint(const mesh::TetMesh& m);
 
+// Rounds the fields stored as f32 (the table above) to the values the file gives back, so that
+// a solution kept in memory (`vst run`) projects exactly as the one `vst project` reads.
+void round_to_stored_precision(Solution& s);
+
 // Writes solution.h5 and solution.xdmf into `folder` atomically (temporary names, renamed when
 // complete). Refuses inconsistent data (Solution::validate) before writing anything.
-void write_solution_file(const std::filesystem::path& folder, const SolutionFile& s, const mesh::MeshFile& mesh);
+// `compression`: deflate level 0 (off) .. 9 ([output] compression).
+void write_solution_file(const std::filesystem::path& folder, const SolutionFile& s, const mesh::MeshFile& mesh,
+                         int compression = OutputSettings{}.compression);
 
 // Reads solution.h5; vst::Error(InputFile) naming the file and dataset on any problem.
 SolutionFile read_solution_file(const std::filesystem::path& h5_path);

@@ -222,8 +222,13 @@ SolveReport run_solver_stage(const Case& c, const mesh::MeshFile& file, const fs
     for (const std::string& u : r.unconverged)
       report.unconverged.push_back(fmt::format("frame {} (t = {:g} s), {}", i, s.solution.frames[i].time, u));
   }
+  // What `vst project` will read back, for `vst run` to project too (solution_file.h).
+  round_to_stored_precision(s.solution);
   // Written either way, marked unconverged, so the user can inspect what stopped short.
-  write_solution_file(out_dir, s, file);
+  {
+    ProgressStep step(progress, "writing " + (out_dir / "solution.h5").string());
+    write_solution_file(out_dir, s, file, c.output.compression);
+  }
   report.files = {out_dir / "solution.h5", out_dir / "solution.xdmf"};
   report.seconds = seconds_since(t0);
   if (result) *result = std::move(s);
