@@ -6,3 +6,5 @@ vst_test(mesh_file_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/mesh_file_test.cpp LIB
 target_link_libraries(mesh_file_test PRIVATE hdf5::hdf5)
 vst_test(grid_file_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/grid_file_test.cpp LIBS vst_mesh_io vst_mesh_field LABELS unit)
 target_link_libraries(grid_file_test PRIVATE hdf5::hdf5)
+vst_test(hdf5_util_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/hdf5_util_test.cpp LIBS vst_mesh_io LABELS unit)
+target_link_libraries(hdf5_util_test PRIVATE hdf5::hdf5)
