@@ -1,15 +1,21 @@
-// solution.h5: what is written is read back bit for bit; a solution of another mesh, an
-// inconsistent solution and a damaged file are refused with a clear error, and a refused
-// write leaves nothing behind.
+// solution.h5: per-patch fields, times and reports read back bit for bit, per-tet fields as
+// their float32 rounding (exactly what round_to_stored_precision gives), files of earlier
+// builds (float64, unfiltered) still read, a smooth field is stored several times smaller than
+// its raw doubles; a solution of another mesh, an inconsistent solution and a damaged file are
+// refused with a clear error, and a refused write leaves nothing behind.
 #include "solver/stage/solution_file.h"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <random>
 
+#include <glm/geometric.hpp>
+
 #include "core/error.h"
+#include "tests/mesh/io/io_test_util.h"
 #include "tests/solver/direct/scenes.h"
 
 namespace vst::solver {
@@ -61,7 +67,23 @@ SolutionFile random_solution(const mesh::MeshFile& f, int order, std::size_t fra
   return s;
 }
 
-TEST(SolutionFile, RoundTripIsExact) {
+// What a float32 dataset gives back for v.
+double f32(double v) { return double(static_cast<float>(v)); }
+
+void expect_rounded(const std::vector<double>& written, const std::vector<double>& read, const char* what) {
+  ASSERT_EQ(written.size(), read.size()) << what;
+  for (std::size_t i = 0; i < written.size(); ++i) {
+    ASSERT_EQ(read[i], f32(written[i])) << what << " " << i;
+    ASSERT_LE(std::abs(read[i] - written[i]), std::ldexp(std::abs(written[i]), -24)) << what << " " << i;
+  }
+}
+
+std::string text_of(const fs::path& p) {
+  std::ifstream x(p);
+  return std::string((std::istreambuf_iterator<char>(x)), std::istreambuf_iterator<char>());
+}
+
+TEST(SolutionFile, RoundTripKeepsPatchFieldsExactAndTetFieldsToFloat32) {
   const fs::path d = temp_dir("round_trip");
   const mesh::MeshFile f = box_file();
   const SolutionFile s = random_solution(f, 2, 3);
@@ -79,18 +101,111 @@ TEST(SolutionFile, RoundTripIsExact) {
     EXPECT_EQ(a.time, b.time);
     EXPECT_EQ(a.patch_radiance, b.patch_radiance);
     EXPECT_EQ(a.patch_irradiance, b.patch_irradiance);
-    EXPECT_EQ(a.tet_source, b.tet_source);
-    EXPECT_EQ(a.tet_fluence, b.tet_fluence);
-    EXPECT_EQ(a.tet_flux, b.tet_flux);
+    expect_rounded(a.tet_source, b.tet_source, "tet_source");
+    expect_rounded(a.tet_fluence, b.tet_fluence, "tet_fluence");
+    expect_rounded(a.tet_flux, b.tet_flux, "tet_flux");
+    EXPECT_NE(a.tet_source, b.tet_source);  // random doubles: rounding shows
     EXPECT_EQ(r.reports[i].iterations, int(i) + 3);
     EXPECT_EQ(r.reports[i].left_out, s.reports[i].left_out);
   }
   EXPECT_EQ(r.provenance.at("case"), "box.toml");
-  // The XDMF names every band's fields and takes the geometry from mesh.h5 beside it.
-  std::ifstream x(d / "solution.xdmf");
-  const std::string text((std::istreambuf_iterator<char>(x)), std::istreambuf_iterator<char>());
-  for (const char* key : {"G_R", "q_B", "E_G", "L_indirect_R", "mesh.h5:/points", "Temporal"})
+  // The XDMF names every band's fields, says they are float32, and takes the geometry from
+  // mesh.h5 beside it.
+  const std::string text = text_of(d / "solution.xdmf");
+  for (const char* key : {"G_R", "q_B", "E_G", "L_indirect_R", "mesh.h5:/points", "Temporal",
+                          "Precision=\"4\" Format=\"HDF\">solution.h5:/frame_0000/view/G_R"})
     EXPECT_NE(text.find(key), std::string::npos) << key;
+}
+
+// `vst run` projects the solution it keeps in memory, `vst project` the one it reads: rounded
+// first, the two are the same numbers.
+TEST(SolutionFile, RoundedSolutionReadsBackBitForBit) {
+  const fs::path d = temp_dir("rounded");
+  const mesh::MeshFile f = box_file();
+  SolutionFile s = random_solution(f, 1, 2);
+  round_to_stored_precision(s.solution);
+  for (int level : {0, 1, 9}) {
+    write_solution_file(d, s, f, level);
+    const SolutionFile r = read_solution_file(d / "solution.h5");
+    for (std::size_t i = 0; i < 2; ++i) {
+      const auto &a = s.solution.frames[i], &b = r.solution.frames[i];
+      EXPECT_EQ(a.tet_source, b.tet_source) << level;
+      EXPECT_EQ(a.tet_fluence, b.tet_fluence) << level;
+      EXPECT_EQ(a.tet_flux, b.tet_flux) << level;
+      EXPECT_EQ(a.patch_radiance, b.patch_radiance) << level;
+    }
+  }
+}
+
+// Earlier builds wrote every field as float64 (and other tools may write them unchunked):
+// such a file reads, to the last bit.
+TEST(SolutionFile, Float64FilesOfEarlierBuildsStillRead) {
+  const fs::path d = temp_dir("float64");
+  const mesh::MeshFile f = box_file();
+  const SolutionFile s = random_solution(f, 1, 2);
+  write_solution_file(d, s, f);
+  const std::size_t M = f.mesh.num_tets(), nb = 3, K = 4;
+  mesh::testing::edit_copy(d / "solution.h5", d / "old.h5", [&](hid_t file) {
+    for (std::size_t i = 0; i < 2; ++i) {
+      const FrameSolution& fr = s.solution.frames[i];
+      const std::string g = i == 0 ? "/frame_0000" : "/frame_0001";
+      mesh::testing::replace_dataset(file, g + "/tet_source", H5T_NATIVE_DOUBLE, {M, nb, K}, fr.tet_source.data());
+      mesh::testing::replace_dataset(file, g + "/tet_fluence", H5T_NATIVE_DOUBLE, {M, nb}, fr.tet_fluence.data());
+      mesh::testing::replace_dataset(file, g + "/tet_flux", H5T_NATIVE_DOUBLE, {M, nb, 3}, fr.tet_flux.data());
+    }
+  });
+  const SolutionFile r = read_solution_file(d / "old.h5");
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(r.solution.frames[i].tet_source, s.solution.frames[i].tet_source);
+    EXPECT_EQ(r.solution.frames[i].tet_fluence, s.solution.frames[i].tet_fluence);
+    EXPECT_EQ(r.solution.frames[i].tet_flux, s.solution.frames[i].tet_flux);
+    EXPECT_EQ(r.solution.frames[i].patch_radiance, s.solution.frames[i].patch_radiance);
+  }
+}
+
+// A smooth light field on a finer box: the file is several times smaller than the doubles it
+// holds (f32 halves them, shuffle + deflate roughly halves that again); uncompressed, it is not.
+TEST(SolutionFile, SmoothFieldIsStoredSeveralTimesSmallerThanItsDoubles) {
+  const fs::path d = temp_dir("smooth");
+  mesh::MeshFile f;
+  f.mesh = direct::testing::box_mesh(glm::ivec3(16), glm::dvec3(0), glm::dvec3(4));
+  for (auto& p : f.mesh.patches) p.material = 0;
+  f.material_names = {"wall"};
+  SolutionFile s = random_solution(f, 1, 1);
+  FrameSolution& fr = s.solution.frames[0];
+  const std::size_t M = f.mesh.num_tets();
+  for (std::size_t t = 0; t < M; ++t) {
+    const glm::dvec3 c = f.mesh.tet_centroid(t);
+    const double e = 100.0 * std::exp(-0.3 * glm::dot(c - glm::dvec3(2, 2, 3.5), c - glm::dvec3(2, 2, 3.5)));
+    for (std::size_t b = 0; b < 3; ++b) {
+      fr.tet_fluence[t * 3 + b] = (1.0 - 0.1 * double(b)) * e;
+      for (std::size_t k = 0; k < 4; ++k) fr.tet_source[(t * 3 + b) * 4 + k] = 0.05 * e / double(k + 1);
+      for (std::size_t a = 0; a < 3; ++a) fr.tet_flux[(t * 3 + b) * 3 + a] = 0.3 * e * (c[a] - 2.0);
+    }
+  }
+  // Raw: what the tet fields (and their ParaView copies: G, q and the isotropic source per
+  // band) take as doubles.
+  const double raw = double(M * 3 * (4 + 1 + 3) * 2 * sizeof(double));
+  write_solution_file(d, s, f, 0);
+  const double plain = double(fs::file_size(d / "solution.h5"));
+  write_solution_file(d, s, f);
+  const double packed = double(fs::file_size(d / "solution.h5"));
+  EXPECT_GT(plain, 0.45 * raw);  // f32 alone: about half
+  EXPECT_LT(packed, raw / 4) << packed  // measured: raw / 6.1 << " of " << raw << " raw, " << plain << " uncompressed";
+}
+
+TEST(SolutionFile, DamagedCompressedChunkNamesTheDataset) {
+  const fs::path d = temp_dir("damaged_chunk");
+  const mesh::MeshFile f = box_file();
+  write_solution_file(d, random_solution(f, 1, 2), f);
+  for (const std::string name : {"/frame_0001/tet_source", "/frame_0000/tet_flux", "/frame_0000/patch_radiance"}) {
+    SCOPED_TRACE(name);
+    const haddr_t addr = mesh::testing::first_chunk_address(d / "solution.h5", name);
+    ASSERT_NE(addr, HADDR_UNDEF);
+    mesh::testing::flip_byte(d / "solution.h5", d / "flipped.h5", std::size_t(addr) + 5);
+    mesh::testing::expect_input_error([&] { read_solution_file(d / "flipped.h5"); }, d / "flipped.h5",
+                                      "'" + name + "'");
+  }
 }
 
 TEST(SolutionFile, FingerprintTellsMeshesApart) {

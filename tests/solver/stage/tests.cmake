@@ -7,3 +7,4 @@ foreach(t frame_problem solution_file)
            LIBS vst_solver_frame LABELS unit)
 endforeach()
 vst_test(stage_convergence_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/convergence_test.cpp LIBS vst_solver_stage LABELS unit)
+target_link_libraries(stage_solution_file_test PRIVATE hdf5::hdf5)  # crafts float64 and damaged files
