@@ -191,7 +191,7 @@ TEST(SolutionFile, SmoothFieldIsStoredSeveralTimesSmallerThanItsDoubles) {
   write_solution_file(d, s, f);
   const double packed = double(fs::file_size(d / "solution.h5"));
   EXPECT_GT(plain, 0.45 * raw);  // f32 alone: about half
-  EXPECT_LT(packed, raw / 4) << packed  // measured: raw / 6.1 << " of " << raw << " raw, " << plain << " uncompressed";
+  EXPECT_LT(packed, raw / 4) << packed << " of " << raw << " raw, " << plain << " uncompressed";  // measured: raw / 6.1
 }
 
 TEST(SolutionFile, DamagedCompressedChunkNamesTheDataset) {
