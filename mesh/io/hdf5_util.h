@@ -122,9 +122,10 @@ struct Reader {
 // |             |                       | inflate sees it                                          |
 
 // Default deflate level of mesh.h5 and solution.h5 ([output] compression). Measured on the
-// corridor's solution (docs/file-formats.md, "Size"): level 1 gives nearly all of the size
-// that levels 2-4 give (within a few per cent) at the lowest write time; 6-9 buy almost
-// nothing more and write several times slower.
+// corridor's solution at 51,467 tets (docs/file-formats.md, "Size"): level 0 (f32, no deflate)
+// 6.89 MB written in 0.04 s; level 1 5.48 MB in 0.20 s; levels 2-4 at most 0.8 % smaller and
+// 10-30 % slower; level 9 1.7 % smaller and 6.7 times slower. Reading costs the same at every
+// level (0.04-0.05 s). Level 1 takes nearly all that deflate can give at the least write time.
 inline constexpr int kDefaultDeflateLevel = 1;
 // Raw bytes per chunk, at most (unless one row is larger): 1 MiB is HDF5's default chunk
 // cache, so a reader taking a dataset piecewise (h5py slices) inflates each chunk once, and it

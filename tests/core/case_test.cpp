@@ -118,6 +118,16 @@ TEST(Case, OverrideOfUnknownKeyIsRejected) {
   expect_case_error(kMinimal, 0, "> 0", {"mesh.patch_size=-1"});
 }
 
+TEST(Case, OutputCompressionIsADeflateLevel) {
+  EXPECT_EQ(parse_case(kMinimal + "[output]\ncompression = 0\n", "ok.toml").output.compression, 0);
+  EXPECT_EQ(parse_case(kMinimal + "[output]\ncompression = 9\n", "ok.toml").output.compression, 9);
+  EXPECT_EQ(parse_case(kMinimal, "ok.toml", {"output.compression=4"}).output.compression, 4);
+  expect_case_error(kMinimal + "[output]\ncompression = 10\n", 6, "output.compression");
+  expect_case_error(kMinimal + "[output]\ncompression = -1\n", 6, "output.compression");
+  expect_case_error(kMinimal + "[output]\ncompression = 1.5\n", 6, "compression");
+  expect_case_error(kMinimal + "[output]\ncompression = true\n", 6, "compression");
+}
+
 // ---- typed [solver] settings (core/solver_settings.h) ------------------------------------
 
 TEST(SolverSettings, EveryEnumKeyParses) {
