@@ -11,10 +11,12 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <regex>
 
 #include <glm/geometric.hpp>
 
 #include "core/error.h"
+#include "mesh/io/hdf5_util.h"
 #include "tests/mesh/io/io_test_util.h"
 #include "tests/solver/direct/scenes.h"
 
@@ -112,9 +114,19 @@ TEST(SolutionFile, RoundTripKeepsPatchFieldsExactAndTetFieldsToFloat32) {
   // The XDMF names every band's fields, says they are float32, and takes the geometry from
   // mesh.h5 beside it.
   const std::string text = text_of(d / "solution.xdmf");
-  for (const char* key : {"G_R", "q_B", "E_G", "L_indirect_R", "mesh.h5:/points", "Temporal",
-                          "Precision=\"4\" Format=\"HDF\">solution.h5:/frame_0000/view/G_R"})
+  for (const char* key : {"G_R", "q_B", "E_G", "L_indirect_R", "mesh.h5:/points", "Temporal"})
     EXPECT_NE(text.find(key), std::string::npos) << key;
+  // Every item pointing into solution.h5 declares the width its dataset is stored with.
+  const std::regex item_re("Precision=\"([48])\" Format=\"HDF\">solution.h5:([^<]+)</DataItem>");
+  std::size_t items = 0;
+  mesh::h5::Reader h5((d / "solution.h5").string());
+  for (std::sregex_iterator it(text.begin(), text.end(), item_re), end; it != end; ++it, ++items) {
+    mesh::h5::Dataset ds(H5Dopen2(h5.file.get(), (*it)[2].str().c_str(), H5P_DEFAULT));
+    ASSERT_TRUE(ds) << (*it)[2];
+    mesh::h5::Datatype type(H5Dget_type(ds.get()));
+    EXPECT_EQ(std::to_string(H5Tget_size(type.get())), (*it)[1].str()) << (*it)[2];
+  }
+  EXPECT_EQ(items, 3u * 3 * 5);  // frames x bands x (G, q, source, E, L_indirect)
 }
 
 // `vst run` projects the solution it keeps in memory, `vst project` the one it reads: rounded
@@ -164,7 +176,7 @@ TEST(SolutionFile, Float64FilesOfEarlierBuildsStillRead) {
 }
 
 // A smooth light field on a finer box: the file is several times smaller than the doubles it
-// holds (f32 halves them, shuffle + deflate roughly halves that again); uncompressed, it is not.
+// holds (f32 halves them; shuffle + deflate take the smooth floats to about a third).
 TEST(SolutionFile, SmoothFieldIsStoredSeveralTimesSmallerThanItsDoubles) {
   const fs::path d = temp_dir("smooth");
   mesh::MeshFile f;
