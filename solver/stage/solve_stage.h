@@ -42,6 +42,9 @@ struct SolveReport {
 // Solves every frame (or the one nearest `frame_time` when >= 0) and writes the files into
 // `out`. Returns the stored file's content too (the projection can use it without reading).
 SolutionFile solve_frames(const Case& c, const mesh::MeshFile& file, ProgressSink* progress, double frame_time = -1);
+// run_solver_stage: solve_frames, then write solution.h5 at [output] compression; `result`
+// gets the solution as the file stores it (per-tet fields rounded to float32,
+// round_to_stored_precision), so a projection from it equals one from the file.
 SolveReport run_solver_stage(const Case& c, const mesh::MeshFile& file, const std::filesystem::path& out,
                              ProgressSink* progress, SolutionFile* result = nullptr);
 
