@@ -11,6 +11,8 @@
 
 namespace vst {
 namespace fs = std::filesystem;
+using detail::read_camera;
+using detail::read_camera_path;
 using detail::TableReader;
 
 int SurfaceRegion::normal_axis() const {
@@ -324,36 +326,6 @@ SolverSettings read_solver(TableReader r) {
   return s;
 }
 
-std::array<int, 2> read_resolution(TableReader& r, const std::string& key, std::array<int, 2> def) {
-  const auto v = r.numbers(key);
-  if (v.empty()) return def;
-  if (v.size() != 2 || v[0] < 1 || v[1] < 1 || v[0] != int(v[0]) || v[1] != int(v[1]) || v[0] > 16384 || v[1] > 16384)
-    r.fail(key, "expected [width, height], whole numbers in 1..16384");
-  return {int(v[0]), int(v[1])};
-}
-
-Camera read_camera(TableReader r) {
-  Camera c;
-  c.where = r.where();
-  c.name = r.required_string("name");
-  c.type = r.choice("type", "pinhole", {"pinhole", "equirectangular"}) == "pinhole" ? Camera::Type::Pinhole
-                                                                                    : Camera::Type::Equirectangular;
-  c.position = r.required_vec3("position");
-  c.look_at = r.required_vec3("look_at");
-  c.up = r.vec3("up", c.up);
-  if (glm::length(c.look_at - c.position) == 0) r.fail("look_at", "must differ from 'position'");
-  const glm::dvec3 d = glm::normalize(c.look_at - c.position);
-  if (glm::length(c.up) == 0 || std::abs(glm::dot(d, glm::normalize(c.up))) > 1 - 1e-9)
-    r.fail("up", "must be non-zero and not parallel to the view direction");
-  if (c.type == Camera::Type::Pinhole) c.fov = r.in_range("fov", c.fov, 1.0, 170.0);
-  c.resolution =
-      read_resolution(r, "resolution", c.type == Camera::Type::Pinhole ? c.resolution : std::array<int, 2>{1024, 512});
-  c.samples_per_pixel = int(r.integer("samples_per_pixel", c.samples_per_pixel, 1, 65536));
-  c.exposure = r.in_range("exposure", c.exposure, -30.0, 30.0);
-  r.finish();
-  return c;
-}
-
 Sensor read_sensor(TableReader r) {
   Sensor s;
   s.where = r.where();
@@ -369,7 +341,7 @@ Sensor read_sensor(TableReader r) {
   s.normal = r.vec3("normal", s.normal);
   if (glm::length(s.normal) == 0) r.fail("normal", "must not be the zero vector");
   s.normal = glm::normalize(s.normal);
-  s.resolution = read_resolution(r, "resolution", s.resolution);
+  s.resolution = r.resolution("resolution", s.resolution);
   if (zero == 3 && (s.resolution[0] != 1 || s.resolution[1] != 1))
     r.fail("resolution", "a point sensor has resolution [1, 1]");
   r.finish();
@@ -458,6 +430,10 @@ Case parse_case(const std::string& text, const fs::path& file, const std::vector
   each("light", [&](TableReader t) { c.lights.push_back(read_light(std::move(t), c.folder)); });
   each("camera", [&](TableReader t) { c.cameras.push_back(read_camera(std::move(t))); });
   each("sensor", [&](TableReader t) { c.sensors.push_back(read_sensor(std::move(t))); });
+  // After the surfaces, sensors and lights: a path's target may name one of them.
+  each("camera_path", [&](TableReader t) {
+    for (Camera& v : read_camera_path(std::move(t), c)) c.cameras.push_back(std::move(v));
+  });
   if (r.has("medium")) c.medium = read_medium(r.table("medium"), c.folder);
   if (r.has("fds")) c.fds = read_fds(r.table("fds"), c.folder, fname);
   if (r.has("solver")) c.solver = read_solver(r.table("solver"));

@@ -179,7 +179,7 @@ struct FdsSettings {
   SourceLocation where;
 };
 
-// [[camera]]
+// [[camera]], and each view of a [[camera_path]] (core/case_cameras.h)
 struct Camera {
   enum class Type { Pinhole, Equirectangular };
   std::string name;
@@ -189,6 +189,7 @@ struct Camera {
   std::array<int, 2> resolution{640, 480};
   int samples_per_pixel = 4;
   double exposure = 0;  // EV stops applied before tone mapping
+  std::string path;     // the [[camera_path]] it is a view of (core/case_cameras.h); "" otherwise
   SourceLocation where;
 };
 

@@ -157,6 +157,14 @@ std::vector<double> TableReader::numbers(const std::string& key) {
   return v;
 }
 
+std::array<int, 2> TableReader::resolution(const std::string& key, std::array<int, 2> def) {
+  const auto v = numbers(key);
+  if (v.empty()) return def;
+  if (v.size() != 2 || v[0] < 1 || v[1] < 1 || v[0] != int(v[0]) || v[1] != int(v[1]) || v[0] > 16384 || v[1] > 16384)
+    fail(key, "expected [width, height], whole numbers in 1..16384");
+  return {int(v[0]), int(v[1])};
+}
+
 std::filesystem::path TableReader::file_path(const std::string& key, const std::filesystem::path& folder) {
   const std::string s = string(key, "");
   if (s.empty()) return {};

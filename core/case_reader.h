@@ -3,6 +3,7 @@
 // non-finite numbers and out-of-range values are errors naming file, line and dotted key, and
 // finish() rejects any key that was not read (a typo never passes silently). Internal to
 // core/case*.cpp: toml++ types do not leave this header's users.
+#include <array>
 #include <filesystem>
 #include <optional>
 #include <set>
@@ -12,6 +13,7 @@
 #include <glm/vec3.hpp>
 #include <toml++/toml.h>
 
+#include "core/case.h"
 #include "core/error.h"
 #include "core/solver_settings.h"
 
@@ -56,6 +58,7 @@ public:
   glm::dvec3 rgb01(const std::string& key, glm::dvec3 def);  // number or [r,g,b], each in 0..1
   glm::dvec3 rgb_non_negative(const std::string& key, glm::dvec3 def);
   std::vector<double> numbers(const std::string& key);                                           // empty if absent
+  std::array<int, 2> resolution(const std::string& key, std::array<int, 2> def);                 // [w, h], whole, 1..16384
   std::filesystem::path file_path(const std::string& key, const std::filesystem::path& folder);  // "" if absent
 
   // A sub-table; "" if absent is allowed via has().
@@ -75,5 +78,10 @@ private:
   std::string path_, file_;
   std::set<std::string> read_;
 };
+
+// The camera tables (core/case_cameras.cpp). read_camera_path expands the path into its views
+// (camera_path_views); c: the case read so far, for a target given by name.
+Camera read_camera(TableReader r);
+std::vector<Camera> read_camera_path(TableReader r, const Case& c);
 
 }  // namespace vst::detail

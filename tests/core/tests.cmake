@@ -5,3 +5,4 @@ vst_test(data_dir_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/data_dir_test.cpp LIBS 
 vst_test(error_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/error_test.cpp LIBS vst_core)
 vst_test(parallel_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/parallel_test.cpp LIBS vst_core OpenMP::OpenMP_CXX)
 vst_test(random_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/random_test.cpp LIBS vst_core)
+vst_test(case_cameras_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/case_cameras_test.cpp LIBS vst_core)
