@@ -2,8 +2,10 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <optional>
+#include <set>
 
 #include "app/progress_bar.h"
 #include "app/resource_check.h"
@@ -14,6 +16,7 @@
 #include "mesh/geometry/boundary.h"
 #include "mesh/io/grid_file.h"
 #include "mesh/stage/mesh_stage.h"
+#include "projection/projection_metrics.h"
 #include "projection/projection_stage.h"
 #include "solver/stage/solve_stage.h"
 #include "solver/optics/report.h"
@@ -21,9 +24,16 @@
 namespace vst::app {
 namespace fs = std::filesystem;
 
-namespace {
-
-fs::path output_dir(const Options& o, const Case& c) { return o.output_dir.empty() ? c.output.dir : o.output_dir; }
+// -o DIR (relative to the current folder) or the case's [output] dir (relative to the case's).
+// "-o=DIR" would be the folder "=DIR" (a short option takes the next word or the rest of its
+// own): refused, since no one means that.
+fs::path output_dir(const Options& o, const Case& c) {
+  if (o.output_dir.string().starts_with("="))
+    throw Error(ErrorCategory::Usage,
+                "the output folder '" + o.output_dir.string() + "' starts with '=': write -o DIR or --output-dir=DIR",
+                {"command line", 0, 0, "-o"});
+  return o.output_dir.empty() ? c.output.dir : o.output_dir;
+}
 
 // Rerunning into a folder that already holds a stage's result is explicit (--overwrite or
 // [output] overwrite = true), so nobody loses a finished result by repeating a command.
@@ -32,6 +42,8 @@ void check_overwrite(const Options& o, const Case& c, const fs::path& file) {
     throw Error(ErrorCategory::Io, "the output folder already holds this result; pass --overwrite to replace it",
                 {file.string()});
 }
+
+namespace {
 
 // A solve that stopped short of its tolerance or energy balance fails the command (exit 4)
 // unless the user accepts it; solution.h5 is written and marked unconverged either way, so it
@@ -87,13 +99,16 @@ int cmd_check(const Options& o) {
   }
   std::printf("case %s: %zu enclosure box(es), %zu obstruction(s), %zu geometry file(s), %zu surface region(s)\n",
               c.file.string().c_str(), c.enclosures.size(), c.obstructions.size(), c.geometry.size(), c.surfaces.size());
-  std::printf("  %zu material(s), %zu light(s), %zu camera(s), %zu sensor(s); medium: %s; solver: %s, bands %s\n",
-              c.materials.size(), c.lights.size(), c.cameras.size(), c.sensors.size(),
-              c.medium.type == MediumSettings::Type::None              ? "none"
-                  : c.medium.type == MediumSettings::Type::Homogeneous ? "homogeneous"
-                  : c.medium.type == MediumSettings::Type::Grid        ? "grid"
-                                                                       : "fds",
-              to_string(c.solver.method), to_string(c.solver.bands));
+  const auto path_views = std::count_if(c.cameras.begin(), c.cameras.end(), [](const Camera& k) { return !k.path.empty(); });
+  std::printf(
+      "  %zu material(s), %zu light(s), %zu camera(s) (%td [[camera_path]] view(s)), %zu sensor(s); medium: %s; "
+      "solver: %s, bands %s\n",
+      c.materials.size(), c.lights.size(), c.cameras.size(), std::ptrdiff_t(path_views), c.sensors.size(),
+      c.medium.type == MediumSettings::Type::None              ? "none"
+          : c.medium.type == MediumSettings::Type::Homogeneous ? "homogeneous"
+          : c.medium.type == MediumSettings::Type::Grid        ? "grid"
+                                                               : "fds",
+      to_string(c.solver.method), to_string(c.solver.bands));
   std::printf("  output folder: %s\n", output_dir(o, c).string().c_str());
   std::printf("case OK\n");
   return 0;
@@ -108,10 +123,23 @@ int cmd_mesh(const Options& o) {
   return 0;
 }
 
-mesh::MeshFile read_stage_mesh(const Case& c, const fs::path& out) {
+// A folder given with -o is relative to the current folder, the case's [output] dir to the
+// case's: when they differ, the message says which was looked in and where a mesh.h5 is.
+mesh::MeshFile read_stage_mesh(const Options& o, const Case& c, const fs::path& out) {
   const fs::path mesh_path = out / "mesh.h5";
-  if (!file_exists(mesh_path, {mesh_path.string()}, ErrorCategory::Io))
-    throw Error(ErrorCategory::InputFile, "no mesh.h5 in the output folder: run 'vst mesh' first", {mesh_path.string()});
+  if (!file_exists(mesh_path, {mesh_path.string()}, ErrorCategory::Io)) {
+    std::string message = "no mesh.h5 in the output folder";
+    if (!o.output_dir.empty()) {
+      std::error_code ec;
+      message += " given by -o (" + fs::absolute(out, ec).lexically_normal().string() + ")";
+      const fs::path own = c.output.dir / "mesh.h5";
+      if (fs::absolute(own, ec).lexically_normal() != fs::absolute(mesh_path, ec).lexically_normal() &&
+          file_exists(own, {own.string()}, ErrorCategory::Io))
+        message += "; the case's own output folder " + fs::absolute(c.output.dir, ec).lexically_normal().string() +
+            " holds one (leave -o out to use it)";
+    }
+    throw Error(ErrorCategory::InputFile, message + ": run 'vst mesh' first", {mesh_path.string()});
+  }
   mesh::MeshFile m = mesh::read_mesh_file(mesh_path);
   // A mesh made from another version of the case would silently render the wrong scene.
   const auto it = m.provenance.find("hash:" + c.file.filename().string());
@@ -123,7 +151,7 @@ mesh::MeshFile read_stage_mesh(const Case& c, const fs::path& out) {
 int cmd_solve(const Options& o) {
   const Case c = load_checked_case(o);
   const fs::path out = output_dir(o, c);
-  const mesh::MeshFile m = read_stage_mesh(c, out);
+  const mesh::MeshFile m = read_stage_mesh(o, c, out);
   check_overwrite(o, c, out / "solution.h5");
   ConsoleProgress progress(o.quiet);
   const auto report = solver::run_solver_stage(c, m, out, &progress);
@@ -169,14 +197,16 @@ std::optional<solver::SolutionFile> load_solution(const Case& c, const mesh::Mes
   return s;
 }
 
-int project(const Options& o, const Case& c, const mesh::MeshFile& m, const solver::Solution* solution) {
+// cameras: only these (empty: all); merge: into the folder's metrics.json and signs.csv.
+int project(const Options& o, const Case& c, const mesh::MeshFile& m, const solver::Solution* solution,
+            const std::vector<std::string>& cameras, bool merge) {
   const fs::path out = output_dir(o, c);
   ConsoleProgress progress(o.quiet);
-  std::optional<std::string> camera;
-  if (!o.camera.empty()) camera = o.camera;
   std::optional<double> frame;
   if (o.frame >= 0) frame = o.frame;
-  const auto report = projection::run_projection_stage(c, m, solution, out, &progress, camera, frame);
+  projection::ProjectionOptions options;
+  options.merge = merge;
+  const auto report = projection::run_projection_stage(c, m, solution, out, &progress, cameras, frame, options);
   for (const auto& n : report.notes) spdlog::info("left out: {}", n);
   spdlog::info("projection: {} images, {} sensors, {} signs; {} rays, {} tet steps in {:.2f} s ({:.3g} rays/s)",
                report.images, report.sensors, report.signs, report.rays, report.tet_steps, report.render_seconds,
@@ -185,19 +215,37 @@ int project(const Options& o, const Case& c, const mesh::MeshFile& m, const solv
   return 0;
 }
 
+// The cameras the command line adds (--view), logged with the names they got.
+std::vector<std::string> add_views(const Options& o, Case& c, const std::set<std::string>& taken) {
+  const std::vector<std::string> names = add_command_line_views(c, o.view, taken);
+  for (std::size_t i = 0; i < names.size(); ++i)
+    spdlog::info("--view {} ({}) is camera '{}'", i + 1, o.view.views[i], names[i]);
+  return names;
+}
+
 }  // namespace
 
+// With --camera or --view only those cameras are rendered, and their records are merged into
+// the folder's metrics.json and signs.csv (projection_stage.h); re-projecting every camera
+// replaces them and needs --overwrite.
 int cmd_project(const Options& o) {
-  const Case c = load_checked_case(o);
+  Case c = load_checked_case(o);
   const fs::path out = output_dir(o, c);
-  const mesh::MeshFile m = read_stage_mesh(c, out);
-  check_overwrite(o, c, out / "metrics.json");
+  std::set<std::string> taken;  // a default --view name adds a camera, never replaces a recorded one
+  if (!o.view.views.empty())
+    for (const std::string& n : projection::recorded_cameras(out / "metrics.json")) taken.insert(n);
+  std::vector<std::string> cameras = add_views(o, c, taken);
+  if (!o.camera.empty()) cameras.insert(cameras.begin(), o.camera);
+  const mesh::MeshFile m = read_stage_mesh(o, c, out);
+  const bool partial = !o.camera.empty() || !o.view.views.empty();
+  if (!partial) check_overwrite(o, c, out / "metrics.json");
   const auto s = load_solution(c, m, out);
-  return project(o, c, m, s ? &s->solution : nullptr);
+  return project(o, c, m, s ? &s->solution : nullptr, cameras, partial);
 }
 
 int cmd_run(const Options& o) {
-  const Case c = load_checked_case(o);
+  Case c = load_checked_case(o);
+  add_views(o, c, {});  // rendered beside the case's cameras
   const fs::path out = output_dir(o, c);
   // Refuse up front, before any stage runs, if a result would be replaced without --overwrite.
   check_overwrite(o, c, out / "mesh.h5");
@@ -224,7 +272,7 @@ int cmd_run(const Options& o) {
     spdlog::info("stopped after the solver stage (--until solve)");
     return 0;
   }
-  return project(o, c, m, solve ? &s.solution : nullptr);
+  return project(o, c, m, solve ? &s.solution : nullptr, {}, false);
 }
 
 int cmd_optics(const Options& o) {

@@ -3,6 +3,12 @@
 #include <string>
 #include <vector>
 
+#include "app/views.h"
+
+namespace vst {
+struct Case;
+}
+
 namespace vst::app {
 
 struct Options {
@@ -14,11 +20,18 @@ struct Options {
   bool allow_unconverged = false;  // solve, run: accept (exit 0, go on to projection) an unconverged solve
   std::string camera, until;
   double frame = -1;
+  ViewOptions view;                                  // project, run: --view, --view-name, --fov, --resolution (app/views.h)
   std::vector<std::string> names;                    // validate: comparisons to run
   bool report = false, slow = false, stiff = false;  // validate: --report, --slow, --stiff
   std::filesystem::path manifest;
   std::string methods = "zone,dom,dom_fds,dom_fc";  // compare: comma-separated methods
 };
+
+// The folder a command reads and writes: -o DIR (relative to the current folder) or the
+// case's [output] dir (relative to the case's). vst::Error(Usage) for "-o=DIR".
+std::filesystem::path output_dir(const Options& o, const Case& c);
+// vst::Error(Io) when `file` exists and neither --overwrite nor [output] overwrite allows replacing it.
+void check_overwrite(const Options& o, const Case& c, const std::filesystem::path& file);
 
 int cmd_check(const Options& o);
 int cmd_mesh(const Options& o);

@@ -7,7 +7,6 @@
 #include <sstream>
 
 #include "app/commands.h"
-#include "core/file_exists.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "mesh/stage/mesh_stage.h"
@@ -18,11 +17,9 @@ namespace vst::app {
 int cmd_compare(const Options& o) {
   namespace fs = std::filesystem;
   const Case c = mesh::load_stage_case(o.case_file, o.overrides);
-  const fs::path out = o.output_dir.empty() ? c.output.dir : o.output_dir;
+  const fs::path out = output_dir(o, c);
   const fs::path report = out / "compare.md";
-  if (file_exists(report, {report.string()}, ErrorCategory::Io) && !o.overwrite && !c.output.overwrite)
-    throw Error(ErrorCategory::Io, "the output folder already holds this result; pass --overwrite to replace it",
-                {report.string()});
+  check_overwrite(o, c, report);
   refuse_overwrite_of_inputs(report, c.input_files());
   validation::fds_compare::CompareOptions opt;
   opt.methods.clear();

@@ -46,10 +46,28 @@ int main(int argc, char** argv) {
                   "Exit 0 although a frame stopped short of [solver] tolerance or energy balance");
   auto* project = cli.add_subcommand("project", "Projection stage: images, illuminance grids, sign verdicts");
   add_case(project);
-  project->add_option("--camera", opt.camera, "Only this camera");
+  project->add_option("--camera", opt.camera,
+                      "Only this camera; merged into the folder's metrics.json and signs.csv (no --overwrite needed)");
   project->add_option("--frame", opt.frame, "Only this frame time (s)");
   auto* run = cli.add_subcommand("run", "All stages in order: mesh, solve, project");
   add_case(run);
+  // --view: project renders only the views (and --camera), merged into the folder's results;
+  // run renders them beside the case's cameras.
+  for (auto* sub : {project, run}) {
+    sub->add_option("--view", opt.view.views,
+                    "Add a camera \"x,y,z:x,y,z\" (eye : look-at target, m), repeatable; project renders only "
+                    "these (and --camera) and merges them into the folder's metrics.json")
+        ->allow_extra_args(false);
+    sub->add_option("--view-name", opt.view.names,
+                    "Name of the i-th --view (default: view1, view2, ..., the first numbers no camera of the case "
+                    "or of metrics.json has)")
+        ->allow_extra_args(false);
+    sub->add_option("--fov", opt.view.fov,
+                    "Vertical field of view of the --view cameras (deg; default: the case's "
+                    "first camera's, else 60)");
+    sub->add_option("--resolution", opt.view.resolution,
+                    "WxH of the --view cameras (default: the case's first camera's, else 1280x720)");
+  }
   run->add_option("--until", opt.until, "Stop after this stage")->check(CLI::IsMember({"mesh", "solve", "project"}));
   run->add_flag("--allow-unconverged", opt.allow_unconverged,
                 "Project (and exit 0) although a frame stopped short of [solver] tolerance or energy balance");

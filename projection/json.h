@@ -2,6 +2,7 @@
 // A minimal JSON value for metrics.json: objects keep their insertion order (stable, diffable
 // files); non-finite numbers are written as null (JSON has no NaN or infinity).
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 #include <variant>
@@ -44,10 +45,23 @@ public:
   // Serialised with two-space indentation.
   std::string dump() const;
 
+  // Reading back (json_parse.cpp: merging into an earlier metrics.json). nullptr / nullopt
+  // where the value is not of that kind.
+  const Json* find(const std::string& key) const;  // an object's member
+  const Array* items() const;                      // an array's elements
+  const std::string* text() const;                 // a string
+  std::optional<double> number() const;            // a number (integer or not)
+  std::optional<std::int64_t> integer() const;     // a number with no fraction or exponent
+
 private:
   void write(std::string& out, int indent) const;
   std::variant<std::nullptr_t, bool, double, std::int64_t, std::string, Array, Object> v_;
 };
+
+// Parses a JSON text (RFC 8259; numbers without fraction or exponent become integers, so
+// dump() writes a parsed file back as it was). Throws vst::Error(InputFile) naming `file` and
+// the byte offset where the text stops being JSON.
+Json parse_json(const std::string& text, const std::string& file);
 
 // JSON string escaping (quotes included).
 std::string json_quote(const std::string& s);

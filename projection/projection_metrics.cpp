@@ -1,11 +1,16 @@
 #include "projection/projection_metrics.h"
 
 #include <algorithm>
+#include <fstream>
 #include <limits>
+#include <set>
+#include <sstream>
 
 #include <omp.h>
 
+#include "core/file_exists.h"
 #include "projection/image.h"
+#include "projection/record_merge.h"
 
 namespace vst::projection {
 namespace {
@@ -141,6 +146,124 @@ Json metrics_json(const Case& c, const optics::BandSet& bands, const std::string
       .set("signs", records.signs)
       .set("notes", notes)
       .set("timings", timings_json(report, setup_seconds));
+}
+
+// ---- merging ---------------------------------------------------------------------------------
+namespace {
+
+// A record's key: the named fields joined ("frame" and "index" whole numbers, the others
+// names); nullopt when one is missing or of another kind.
+std::optional<std::string> field_key(const Json& r, const std::vector<const char*>& fields) {
+  std::string k;
+  for (const char* f : fields) {
+    const Json* v = r.find(f);
+    const bool number = std::string(f) == "frame" || std::string(f) == "index";
+    if (v && number && v->integer()) k += std::to_string(*v->integer());
+    else if (v && !number && v->text()) k += *v->text();
+    else return std::nullopt;
+    k += '\x1f';
+  }
+  return k;
+}
+
+// The record arrays of metrics.json, each with the fields that key a record and those that
+// name the camera (or sensor) and frame it was measured in.
+struct RecordKind {
+  const char* array;
+  std::vector<const char*> key, group;
+  Json MetricsRecords::*member;
+  bool per_image = false;  // grouped by the images made now (signs), else by this run's own records
+};
+const std::vector<RecordKind>& record_kinds() {
+  static const std::vector<RecordKind> kinds = {
+      {"frames", {"index"}, {"index"}, &MetricsRecords::frames},
+      {"cameras", {"camera", "frame"}, {"camera", "frame"}, &MetricsRecords::cameras},
+      {"sensors", {"sensor", "frame"}, {"sensor", "frame"}, &MetricsRecords::sensors},
+      {"signs", {"sign", "camera", "frame"}, {"camera", "frame"}, &MetricsRecords::signs, true}};
+  return kinds;
+}
+
+std::string quoted_fields(const std::vector<const char*>& fields) {
+  std::string s;
+  for (const char* f : fields) {
+    const bool number = std::string(f) == "frame" || std::string(f) == "index";
+    s += (s.empty() ? "'" : ", '") + std::string(f) + (number ? "' (a whole number)" : "' (a name)");
+  }
+  return s;
+}
+
+}  // namespace
+
+std::optional<Json> read_metrics_for_merge(const std::filesystem::path& file, const std::string& bands,
+                                           const std::string& solution) {
+  const std::string name = file.string();
+  const std::optional<std::string> text = read_earlier_file(file);
+  if (!text) return std::nullopt;
+  const Json m = parse_json(*text, name);
+  auto fail = [&](const std::string& key, const std::string& what) {
+    throw Error(ErrorCategory::InputFile,
+                what +
+                    ": cannot merge this run's records into it (repair or remove it, or re-project every camera "
+                    "with --overwrite)",
+                {name, 0, 0, key});
+  };
+  const Json* format = m.find("format");
+  const Json* version = m.find("format_version");
+  if (!format || !format->text() || *format->text() != "vst-metrics") fail("format", "not a VST metrics file");
+  if (!version || version->number() != 1.0) fail("format_version", "not format_version 1");
+  for (const auto& [key, want] : {std::pair<const char*, const std::string&>{"bands", bands}, {"solution", solution}}) {
+    const Json* v = m.find(key);
+    if (!v || !v->text()) fail(key, std::string("no '") + key + "'");
+    if (*v->text() != want)
+      fail(key, std::string("it holds a projection with ") + key + " '" + *v->text() + "', this run's is '" + want + "'");
+  }
+  for (const RecordKind& kind : record_kinds()) {
+    const Json* a = m.find(kind.array);
+    if (!a || !a->items()) fail(kind.array, "no array of records");
+    for (std::size_t i = 0; i < a->items()->size(); ++i)
+      if (!field_key((*a->items())[i], kind.key))
+        fail(std::string(kind.array) + "[" + std::to_string(i) + "]", "a record without " + quoted_fields(kind.key));
+  }
+  return m;
+}
+
+MetricsRecords merge_records(const Json& earlier, const MetricsRecords& now) {
+  MetricsRecords out;
+  std::set<std::string> rendered;  // camera and frame of every image made now
+  for (const Json& r : *now.cameras.items()) rendered.insert(*field_key(r, {"camera", "frame"}));
+  for (const RecordKind& kind : record_kinds()) {
+    const Json::Array& fresh = *(now.*kind.member).items();
+    // A sign record's group is an image: the images made now, whether or not a sign was judged in them.
+    std::set<std::string> groups = kind.per_image ? rendered : std::set<std::string>{};
+    if (!kind.per_image)
+      for (const Json& r : fresh) groups.insert(*field_key(r, kind.group));
+    auto key = [&](const Json& r) { return *field_key(r, kind.key); };
+    auto group = [&](const Json& r) { return *field_key(r, kind.group); };
+    out.*kind.member = Json(merge_keyed(*earlier.find(kind.array)->items(), fresh, key, group, groups));
+  }
+  return out;
+}
+
+std::optional<std::string> read_earlier_file(const std::filesystem::path& file) {
+  if (!file_exists(file, {file.string()}, ErrorCategory::Io)) return std::nullopt;
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in.good() && !in.eof()) throw Error(ErrorCategory::Io, "cannot read this earlier result", {file.string()});
+  return text.str();
+}
+
+std::vector<std::string> recorded_cameras(const std::filesystem::path& file) {
+  std::vector<std::string> names;
+  const std::optional<std::string> text = read_earlier_file(file);
+  if (!text) return names;
+  const Json metrics = parse_json(*text, file.string());
+  const Json* a = metrics.find("cameras");
+  if (!a || !a->items()) return names;
+  for (const Json& r : *a->items())
+    if (const Json* c = r.find("camera"); c && c->text() && std::find(names.begin(), names.end(), *c->text()) == names.end())
+      names.push_back(*c->text());
+  return names;
 }
 
 }  // namespace vst::projection

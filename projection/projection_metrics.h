@@ -4,6 +4,8 @@
 // one place: one function per record, one for the file's top level. Keys and their order are
 // the file format (format_version 1): change them together with docs/projection.md.
 #include <cstddef>
+#include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,5 +45,24 @@ Json sign_json(const SignVerdict& v, const FrameRef& f);
 // totals and timings (total_seconds set); setup_seconds: the time before the first frame.
 Json metrics_json(const Case& c, const optics::BandSet& bands, const std::string& solution, const MetricsRecords& records,
                   const SignCriteria& criteria, const ProjectionReport& report, double setup_seconds);
+
+// ---- merging into an earlier metrics.json (vst project --camera / --view, issue 16) ----------
+// The earlier file at `file`, read and checked before anything is rendered; nullopt when there
+// is none. vst::Error(InputFile) naming the file when it is not JSON, not a vst-metrics file of
+// format_version 1 with well-formed records, or holds another band set or solution method than
+// this run (bands: BandSet::name(); solution: as for metrics_json): the file is then left as it is.
+std::optional<Json> read_metrics_for_merge(const std::filesystem::path& file, const std::string& bands,
+                                           const std::string& solution);
+// The records of both runs (record_merge.h): camera and sign records of each camera and frame
+// rendered now, sensor records of each sensor and frame measured now, frames projected now
+// replace the earlier ones; all other earlier records are kept. `earlier` has passed
+// read_metrics_for_merge.
+MetricsRecords merge_records(const Json& earlier, const MetricsRecords& now);
+// The camera names the metrics.json at `file` records, in first-seen order; none when there
+// is no such file. vst::Error(InputFile) naming it when it is not JSON.
+std::vector<std::string> recorded_cameras(const std::filesystem::path& file);
+// The text of an earlier run's file; nullopt when there is none, vst::Error(Io) naming it when
+// it cannot be read.
+std::optional<std::string> read_earlier_file(const std::filesystem::path& file);
 
 }  // namespace vst::projection

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <set>
 #include <unistd.h>
 
 #include "core/atomic_file.h"
@@ -105,22 +106,39 @@ struct Request {
   std::vector<CameraModel> cameras;
   bool sensors = false;  // measure the case's sensors (not when a single camera was asked for)
   std::vector<FrameRef> frames;
+  std::string solution;  // metrics.json's "solution": "montecarlo", the solution's method or "none"
+  // ProjectionOptions::merge: what the folder holds from earlier runs, read before any work.
+  std::optional<Json> earlier_metrics;
+  std::optional<std::vector<SignHistoryRow>> earlier_signs;
 };
 
 Request check_request(const Case& c, const mesh::MeshFile& file, const solver::Solution* solution,
-                      const ProjectionOptions& options, const std::optional<std::string>& camera_filter,
+                      const ProjectionOptions& options, const std::vector<std::string>& names,
                       const std::optional<double>& frame_filter) {
   Request r;
+  for (const std::string& n : names)
+    if (std::none_of(c.cameras.begin(), c.cameras.end(), [&](const Camera& cam) { return cam.name == n; }))
+      throw Error(ErrorCategory::Usage, "the case has no camera named '" + n + "'");
   for (const Camera& cam : c.cameras)
-    if (!camera_filter || cam.name == *camera_filter) r.cameras.emplace_back(cam);
-  if (camera_filter && r.cameras.empty())
-    throw Error(ErrorCategory::Usage, "the case has no camera named '" + *camera_filter + "'");
-  r.sensors = options.sensors && !camera_filter;
+    if (names.empty() || std::find(names.begin(), names.end(), cam.name) != names.end()) r.cameras.emplace_back(cam);
+  r.sensors = options.sensors && names.empty();
   if (r.sensors)
     for (const Sensor& s : c.sensors) sensor_points(s);
   r.frames = select_frames(file, frame_filter);
   if (solution && !solution->empty()) solution->validate();
+  r.solution = c.solver.method == SolverMethod::MonteCarlo ? std::string("montecarlo")
+      : solution && !solution->empty()                     ? solution->method()
+                                                           : std::string("none");
   return r;
+}
+
+// Step 1b (ProjectionOptions::merge): the folder's metrics.json and signs.csv, checked now so
+// that a malformed one stops the run before any rendering and stays as it is.
+void read_earlier(const fs::path& out_dir, const optics::BandSet& bands, Request& r) {
+  r.earlier_metrics = read_metrics_for_merge(out_dir / "metrics.json", bands.name(), r.solution);
+  const fs::path csv = out_dir / "signs.csv";
+  if (const std::optional<std::string> text = read_earlier_file(csv))
+    r.earlier_signs = parse_sign_history_csv(*text, csv.string());
 }
 
 // Step 2: what every frame shares: the walker, surface shading and lights, the tet of each
@@ -135,7 +153,7 @@ struct SharedScene {
       std::int32_t t = walker.locate(cam.settings().position);
       if (t < 0) {
         SourceLocation w = cam.settings().where;
-        w.key = "camera.position";
+        w.key = w.key.empty() ? "camera.position" : w.key + ".position";
         throw Error(ErrorCategory::CaseFile, "camera '" + cam.settings().name + "' is not inside the fluid domain", w);
       }
       camera_tets.push_back(t);
@@ -385,19 +403,30 @@ void project_frame(const Context& ctx, const FrameRef& f, Outputs& out) {
 // holds it.
 void finish(const Context& ctx, Clock::time_point t_start, double setup_seconds, Outputs& out) {
   out.report.total_seconds = since(t_start);
-  const solver::Solution* solution = ctx.solution;
-  const std::string method = ctx.scene.reference ? std::string("montecarlo")
-      : solution && !solution->empty()           ? solution->method()
-                                                 : std::string("none");
-  const Json metrics = metrics_json(ctx.c, ctx.bands, method, out.records, ctx.criteria, out.report, setup_seconds);
+  const Request& request = ctx.request;
+  MetricsRecords records = out.records;
+  std::vector<SignHistoryRow> history = out.history;
+  if (request.earlier_metrics) {
+    records = merge_records(*request.earlier_metrics, out.records);
+    out.report.notes.push_back("merged into the folder's metrics.json: " +
+                               std::to_string(records.cameras.items()->size() - out.records.cameras.items()->size()) +
+                               " image record(s) of other cameras or frames kept");
+  }
+  if (request.earlier_signs) {
+    std::set<std::pair<std::string, int>> rendered;
+    for (const CameraModel& cam : request.cameras)
+      for (const FrameRef& f : request.frames) rendered.emplace(cam.settings().name, int(f.index));
+    history = merge_sign_history(*request.earlier_signs, out.history, rendered);
+  }
+  const Json metrics = metrics_json(ctx.c, ctx.bands, request.solution, records, ctx.criteria, out.report, setup_seconds);
   const std::vector<CameraModel>& cameras = ctx.request.cameras;
   for (std::size_t ci = 0; ci < cameras.size() && ctx.c.output.gif; ++ci)
     if (!out.animation[ci].empty())
       write_gif_animation(out.staging.path(fs::path("images") / (cameras[ci].settings().name + ".gif")), out.animation[ci],
                           ctx.c.output.gif_fps);
-  if (!out.history.empty()) {
-    write_text_atomically(out.staging.path("signs.csv"), sign_history_csv(out.history));
-    write_text_atomically(out.staging.path("signs.svg"), sign_history_svg(out.history, ctx.criteria));
+  if (!history.empty()) {
+    write_text_atomically(out.staging.path("signs.csv"), sign_history_csv(history));
+    write_text_atomically(out.staging.path("signs.svg"), sign_history_svg(history, ctx.criteria));
   }
   write_text_atomically(out.staging.path("metrics.json"), metrics.dump());
   out.report.files = out.staging.commit();
@@ -407,14 +436,15 @@ void finish(const Context& ctx, Clock::time_point t_start, double setup_seconds,
 
 ProjectionReport run_projection_stage(const Case& c, const mesh::MeshFile& file, const solver::Solution* solution,
                                       const fs::path& out_dir, ProgressSink* progress,
-                                      const std::optional<std::string>& camera_filter,
-                                      const std::optional<double>& frame_filter, const ProjectionOptions& options) {
+                                      const std::vector<std::string>& cameras, const std::optional<double>& frame_filter,
+                                      const ProjectionOptions& options) {
   const auto t_start = Clock::now();
   ProjectionReport report;
   SignCriteria criteria = options.criteria;
   criteria.fds_visibility_factor = c.medium.visibility_factor;
   const optics::BandSet bands = optics::BandSet::from_settings(c.solver);
-  const Request request = check_request(c, file, solution, options, camera_filter, frame_filter);
+  Request request = check_request(c, file, solution, options, cameras, frame_filter);
+  if (options.merge) read_earlier(out_dir, bands, request);
   const SharedScene scene(c, file, solution, bands, request, report.notes);
   direct::DirectSettings dsettings = options.direct;
   dsettings.seed = c.solver.seed;

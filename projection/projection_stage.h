@@ -17,7 +17,12 @@
 // (each through write_atomically) into a hidden staging folder out_dir/.vst-projection.<pid>
 // and moved into place only once every camera, sensor and frame has succeeded: a run that
 // fails writes nothing (the staging folder is removed), one that succeeds replaces the files it
-// names and leaves others alone. metrics.json describes this run only.
+// names and leaves others alone. metrics.json and signs.csv / signs.svg describe this run only,
+// unless ProjectionOptions::merge: then this run's records are merged into those the folder
+// already holds (projection_metrics.h, record_merge.h): the records of the cameras and frames
+// rendered now replace those of the same camera and frame, all others are kept (issue 16:
+// `vst project --camera NAME` or `--view` adds views to an earlier projection). A malformed
+// earlier file is an error naming it before anything is rendered, and is left as it is.
 //
 // Without a solution (nullptr or empty) the images hold direct light only: emission, single
 // scattering of direct light and diffusely reflected direct light (gather.h).
@@ -40,6 +45,7 @@ struct ProjectionOptions {
   direct::DirectSettings direct;  // seed is replaced by [solver] seed
   SignCriteria criteria;
   bool sensors = true;  // measure [[sensor]]s (the CLI turns this off with --camera)
+  bool merge = false;   // merge into the folder's metrics.json and signs.csv (see above)
 };
 
 struct ProjectionReport {
@@ -50,11 +56,12 @@ struct ProjectionReport {
   std::size_t images = 0, sensors = 0, signs = 0;
 };
 
-// camera_filter: only the camera of that name (vst::Error Usage if none has it).
+// cameras: only the cameras of these names, in the case's order, and no sensors (vst::Error
+// Usage naming one the case lacks); empty: every camera and sensor.
 // frame_filter: only the stored frame nearest this time (s).
 ProjectionReport run_projection_stage(const Case& c, const mesh::MeshFile& mesh_file, const solver::Solution* solution,
                                       const std::filesystem::path& out_dir, ProgressSink* progress,
-                                      const std::optional<std::string>& camera_filter = std::nullopt,
+                                      const std::vector<std::string>& cameras = {},
                                       const std::optional<double>& frame_filter = std::nullopt,
                                       const ProjectionOptions& options = {});
 

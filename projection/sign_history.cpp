@@ -3,9 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <map>
 #include <sstream>
+#include <tuple>
+
+#include "core/error.h"
+#include "projection/record_merge.h"
 
 namespace vst::projection {
 
@@ -28,11 +33,14 @@ std::string escape(const std::string& s) {
   return o;
 }
 
+constexpr const char* kCsvHeader =
+    "sign,camera,frame,time_s,visible,legible,contrast,L_face,L_surround,distance_m,jin_S_m,fds_visibility_m";
+
 }  // namespace
 
 std::string sign_history_csv(const std::vector<SignHistoryRow>& rows) {
   std::ostringstream s;
-  s << "sign,camera,frame,time_s,visible,legible,contrast,L_face,L_surround,distance_m,jin_S_m,fds_visibility_m\n";
+  s << kCsvHeader << '\n';
   for (const auto& r : rows) {
     const SignVerdict& v = r.verdict;
     s << '"' << r.sign << "\",\"" << r.camera << "\"," << r.frame << ',' << num(r.time) << ',' << v.visible << ','
@@ -40,6 +48,74 @@ std::string sign_history_csv(const std::vector<SignHistoryRow>& rows) {
       << num(v.jin.distance) << ',' << num(v.jin.s) << ',' << num(v.jin.s_fds) << '\n';
   }
   return s.str();
+}
+
+std::vector<SignHistoryRow> parse_sign_history_csv(const std::string& text, const std::string& file) {
+  std::vector<SignHistoryRow> rows;
+  std::istringstream in(text);
+  std::string line;
+  int line_no = 0;
+  auto fail = [&](const std::string& what) {
+    throw Error(ErrorCategory::InputFile, what + ": cannot merge this run's sign verdicts into it", {file, line_no});
+  };
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line_no == 1) {
+      if (line != kCsvHeader) fail("not a VST signs.csv (its header differs)");
+      continue;
+    }
+    if (line.empty()) continue;
+    std::vector<std::string> cols;
+    for (std::size_t p = 0; p <= line.size();) {
+      if (p < line.size() && line[p] == '"') {  // the quoted sign and camera names
+        const std::size_t q = line.find('"', p + 1);
+        if (q == std::string::npos) fail("unterminated quoted name");
+        cols.push_back(line.substr(p + 1, q - p - 1));
+        p = q + 1;
+        if (p < line.size() && line[p] != ',') fail("text after a quoted name");
+        ++p;
+      } else {
+        const std::size_t q = std::min(line.find(',', p), line.size());
+        cols.push_back(line.substr(p, q - p));
+        p = q + 1;
+      }
+    }
+    if (cols.size() != 12) fail("expected 12 columns, found " + std::to_string(cols.size()));
+    double v[10];
+    for (int i = 0; i < 10; ++i) {
+      const std::string& c = cols[std::size_t(i) + 2];
+      char* end = nullptr;
+      v[i] = std::strtod(c.c_str(), &end);
+      if (c.empty() || *end != '\0') fail("column " + std::to_string(i + 3) + " is not a number: '" + c + "'");
+    }
+    SignHistoryRow r;
+    r.sign = cols[0];
+    r.camera = cols[1];
+    r.frame = int(v[0]);
+    r.time = v[1];
+    r.verdict.sign = r.sign;
+    r.verdict.camera = r.camera;
+    r.verdict.visible = v[2] != 0;
+    r.verdict.legible = v[3] != 0;
+    r.verdict.contrast = v[4];
+    r.verdict.l_face = v[5];
+    r.verdict.l_surround = v[6];
+    r.verdict.jin.distance = v[7];
+    r.verdict.jin.s = v[8];
+    r.verdict.jin.s_fds = v[9];
+    if (double(r.frame) != v[0] || r.frame < 0) fail("the frame is not a whole number >= 0");
+    rows.push_back(std::move(r));
+  }
+  if (line_no == 0) fail("empty file");
+  return rows;
+}
+
+std::vector<SignHistoryRow> merge_sign_history(const std::vector<SignHistoryRow>& earlier,
+                                               const std::vector<SignHistoryRow>& now,
+                                               const std::set<std::pair<std::string, int>>& rendered) {
+  auto key = [](const SignHistoryRow& r) { return std::make_tuple(r.sign, r.camera, r.frame); };
+  auto image = [](const SignHistoryRow& r) { return std::make_pair(r.camera, r.frame); };
+  return merge_keyed(earlier, now, key, image, rendered);
 }
 
 std::string sign_history_svg(const std::vector<SignHistoryRow>& rows, const SignCriteria& criteria) {

@@ -30,6 +30,18 @@ CliRun run_vst(const std::string& args) {
   return r;
 }
 
+// The same, run in `dir` (relative paths on the command line resolve against it).
+CliRun run_vst_in(const fs::path& dir, const std::string& args) {
+  const std::string cmd = "cd '" + dir.string() + "' && " + std::string(VST_BINARY) + " " + args + " 2>&1";
+  CliRun r{0, {}};
+  FILE* p = ::popen(cmd.c_str(), "r");
+  char buf[4096];
+  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) r.output.append(buf, n);
+  const int st = ::pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : 128;
+  return r;
+}
+
 fs::path temp_dir(const std::string& name) {
   fs::path d = fs::temp_directory_path() / ("vst_cli_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(d);
@@ -282,4 +294,132 @@ max_iterations = 2
   EXPECT_EQ(ok.status, 0) << ok.output;
   EXPECT_EQ(ok.output.find("did not converge"), std::string::npos) << ok.output;
   EXPECT_TRUE(vst::solver::read_solution_file(d / "out" / "solution.h5").reports[0].converged);
+}
+
+// ---- many views without editing the case (issue 16) ------------------------------------------
+namespace {
+const std::string kViews = kBox + R"([[light]]
+type = "point"
+position = [1.5, 0.5, 0.9]
+intensity = 100
+[[camera]]
+name = "view"
+position = [0.2, 0.5, 0.5]
+look_at = [2, 0.5, 0.5]
+resolution = [16, 12]
+samples_per_pixel = 1
+[[camera_path]]
+name = "walk"
+points = [[0.3, 0.7, 0.6], [1.7, 0.7, 0.6]]
+spacing = 1.0
+resolution = [8, 6]
+samples_per_pixel = 1
+[solver]
+method = "none"
+)";
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+std::size_t count(const std::string& text, const std::string& needle) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(needle); at != std::string::npos; at = text.find(needle, at + 1)) ++n;
+  return n;
+}
+}  // namespace
+
+TEST(Cli, ViewsAndCameraPathsMergeIntoMetricsAndBadOptionsChangeNothing) {
+  const fs::path d = temp_dir("views");
+  write(d / "case.toml", kViews);
+  const std::string c = (d / "case.toml").string(), metrics = (d / "out" / "metrics.json").string();
+  const CliRun check = run_vst("check " + c);
+  EXPECT_EQ(check.status, 0) << check.output;
+  EXPECT_NE(check.output.find("3 camera(s) (2 [[camera_path]] view(s))"), std::string::npos) << check.output;
+  // vst run --view: the case's cameras, the path's views and the added view.
+  const CliRun run = run_vst("run -q --view \"0.3,0.3,0.5:1.9,0.3,0.5\" " + c);
+  ASSERT_EQ(run.status, 0) << run.output;
+  EXPECT_NE(run.output.find("is camera 'view1'"), std::string::npos) << run.output;
+  for (const char* f :
+       {"images/view_f0000.png", "images/walk_000_f0000.png", "images/walk_001_f0000.png", "images/view1_f0000.png"})
+    EXPECT_TRUE(fs::exists(d / "out" / f)) << f;
+  EXPECT_EQ(count(slurp(metrics), "\"camera\": "), 4u);
+  // vst project --view into that folder: only the new view is rendered, its record added (a
+  // fresh default name: view1 is recorded), the others kept; no --overwrite needed.
+  const auto view_png = fs::last_write_time(d / "out" / "images/view_f0000.png");
+  const CliRun add = run_vst("project -q --view \"0.4,0.5,0.5:1.9,0.5,0.4\" " + c);
+  ASSERT_EQ(add.status, 0) << add.output;
+  EXPECT_NE(add.output.find("is camera 'view2'"), std::string::npos) << add.output;
+  EXPECT_TRUE(fs::exists(d / "out" / "images/view2_f0000.exr"));
+  EXPECT_EQ(fs::last_write_time(d / "out" / "images/view_f0000.png"), view_png);
+  std::string m = slurp(metrics);
+  EXPECT_EQ(count(m, "\"camera\": "), 5u) << m;
+  EXPECT_NE(m.find("\"camera\": \"view2\""), std::string::npos);
+  EXPECT_NE(m.find("\"resolution\": [\n        16,\n        12"), std::string::npos);  // the first camera's
+  // Re-rendering a recorded view by name, with its own fov and resolution, replaces its record.
+  const CliRun again = run_vst("project -q --view 0.4,0.5,0.5:1.9,0.5,0.5 --view-name view2 --fov 30 --resolution 4x3 " + c);
+  ASSERT_EQ(again.status, 0) << again.output;
+  m = slurp(metrics);
+  EXPECT_EQ(count(m, "\"camera\": "), 5u) << m;
+  EXPECT_NE(m.find("\"resolution\": [\n        4,\n        3"), std::string::npos) << m;
+  // --camera of a path view: merged likewise.
+  const CliRun path = run_vst("project -q --camera walk_001 " + c);
+  ASSERT_EQ(path.status, 0) << path.output;
+  EXPECT_EQ(count(slurp(metrics), "\"camera\": "), 5u);
+  // Bad options: exit 1 naming the option, nothing changed.
+  const std::string before = slurp(metrics);
+  for (const auto& [args, needle] : std::vector<std::pair<std::string, std::string>>{
+           {"--view 1,2:3,4,5", "--view"},  // the rest: tests/app/views_test.cpp
+           {"--fov 50", "--fov"},
+           {"--view 0.4,0.5,0.5:1.9,0.5,0.5 --view-name view", "--view-name"},
+           {"--view 5,5,5:1.9,0.5,0.5", "not inside the fluid domain"}}) {
+    const CliRun bad = run_vst("project -q " + args + " " + c);
+    EXPECT_EQ(bad.status, 1) << args << "\n" << bad.output;
+    EXPECT_NE(bad.output.find(needle), std::string::npos) << args << "\n" << bad.output;
+    EXPECT_EQ(slurp(metrics), before) << args;
+  }
+  // A full re-projection still needs --overwrite.
+  EXPECT_EQ(run_vst("project -q " + c).status, 5);
+  EXPECT_EQ(slurp(metrics), before);
+  // A malformed metrics.json: an error naming it, and it is not overwritten.
+  write(d / "out" / "metrics.json", "{\"format\": \"vst-metrics\", ");
+  const CliRun malformed = run_vst("project -q --view 0.4,0.5,0.5:1.9,0.5,0.5 " + c);
+  EXPECT_EQ(malformed.status, 1) << malformed.output;
+  EXPECT_NE(malformed.output.find(metrics), std::string::npos) << malformed.output;
+  EXPECT_EQ(slurp(metrics), "{\"format\": \"vst-metrics\", ");
+  fs::remove_all(d);
+}
+
+// -o DIR: every stage reads and writes DIR, relative to the current folder, wherever -o stands
+// (before the subcommand, after it, after the case); "-o=DIR" is refused instead of meaning
+// the folder "=DIR", and a folder without mesh.h5 says where it looked and where one is.
+TEST(Cli, OutputFolderFromEveryPlaceOnTheCommandLine) {
+  const fs::path d = temp_dir("output_dir");
+  write(d / "case.toml", kViews);
+  ASSERT_EQ(run_vst_in(d, "mesh -q -o rel case.toml").status, 0);
+  ASSERT_TRUE(fs::exists(d / "rel" / "mesh.h5"));
+  EXPECT_FALSE(fs::exists(d / "out"));
+  for (const std::string& args :
+       {std::string("project -q -o rel case.toml"), std::string("-o rel project -q --overwrite case.toml"),
+        std::string("project -q case.toml -o rel --overwrite"),
+        std::string("project -q --output-dir=rel --overwrite case.toml"),
+        std::string("project -q --camera view -o ./rel/ case.toml")}) {
+    const CliRun r = run_vst_in(d, args);
+    EXPECT_EQ(r.status, 0) << args << "\n" << r.output;
+  }
+  EXPECT_TRUE(fs::exists(d / "rel" / "metrics.json"));
+  EXPECT_TRUE(fs::exists(d / "rel" / "images" / "walk_000_f0000.exr"));
+  EXPECT_FALSE(fs::exists(d / "out"));
+  const CliRun eq = run_vst_in(d, "project -q -o=rel case.toml");
+  EXPECT_EQ(eq.status, 1) << eq.output;
+  EXPECT_NE(eq.output.find("write -o DIR or --output-dir=DIR"), std::string::npos) << eq.output;
+  EXPECT_FALSE(fs::exists(d / "=rel"));
+  // The mesh in the case's own folder, -o elsewhere: the message says both.
+  ASSERT_EQ(run_vst_in(d, "mesh -q case.toml").status, 0);
+  const CliRun other = run_vst_in(d, "project -q -o elsewhere case.toml");
+  EXPECT_EQ(other.status, 1) << other.output;
+  EXPECT_NE(other.output.find("given by -o (" + (d / "elsewhere").string() + ")"), std::string::npos) << other.output;
+  EXPECT_NE(other.output.find("output folder " + (d / "out").string() + " holds one"), std::string::npos) << other.output;
+  fs::remove_all(d);
 }

@@ -12,3 +12,6 @@ vst_test(determinism_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/determinism_test.cpp
 add_dependencies(determinism_test vst)
 vst_test(resource_check_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/resource_check_test.cpp
          ${PROJECT_SOURCE_DIR}/app/resource_check.cpp LIBS vst_core LABELS unit)
+# --view and its options (issue 16): the cameras they add, their defaults and errors.
+vst_test(views_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/views_test.cpp ${PROJECT_SOURCE_DIR}/app/views.cpp LIBS vst_core
+         LABELS unit)

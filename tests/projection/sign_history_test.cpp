@@ -4,7 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <sstream>
+
+#include "core/error.h"
 
 namespace vst::projection {
 namespace {
@@ -58,6 +62,56 @@ TEST(SignHistory, SvgHasAPanelPerSignAndCameraAndAMarkPerFrame) {
   EXPECT_NE(svg.find("fill=\"green\""), std::string::npos);
   EXPECT_NE(svg.find("fill=\"red\""), std::string::npos);
   EXPECT_EQ(svg.rfind("</svg>"), svg.size() - 7);
+}
+
+// Merging (issue 16): signs.csv reads back into rows that write the same file again, and a
+// partial re-projection's rows replace those of the cameras and frames it rendered.
+TEST(SignHistory, CsvReadsBackAsWritten) {
+  std::vector<SignHistoryRow> r = rows();
+  r[3].verdict.contrast = std::numeric_limits<double>::quiet_NaN();  // undefined contrast
+  r[5].verdict.jin.s = std::numeric_limits<double>::infinity();      // clear air
+  const std::string csv = sign_history_csv(r);
+  const std::vector<SignHistoryRow> back = parse_sign_history_csv(csv, "signs.csv");
+  ASSERT_EQ(back.size(), r.size());
+  EXPECT_EQ(sign_history_csv(back), csv);
+  EXPECT_EQ(back[2].camera, "a");
+  EXPECT_EQ(back[2].frame, 1);
+  EXPECT_TRUE(back[1].verdict.legible);
+  EXPECT_TRUE(std::isnan(back[3].verdict.contrast));
+  EXPECT_EQ(sign_history_svg(back, SignCriteria{}), sign_history_svg(parse_sign_history_csv(csv, "x"), SignCriteria{}));
+  for (const std::string& bad : {std::string("nope\n"), csv + "\"EXIT\",\"a\",1,2\n", csv + "\"EXIT,\"a\",x\n",
+                                 csv + "\"EXIT\",\"a\",1.5,0,0,0,0,0,0,0,0,0\n", std::string()}) {
+    try {
+      parse_sign_history_csv(bad, "signs.csv");
+      ADD_FAILURE() << bad;
+    } catch (const Error& e) {
+      EXPECT_EQ(e.category(), ErrorCategory::InputFile);
+      EXPECT_EQ(e.where().file, "signs.csv");
+    }
+  }
+}
+
+TEST(SignHistory, MergeReplacesTheRenderedImagesRowsAndKeepsTheRest) {
+  const std::vector<SignHistoryRow> earlier = rows();  // EXIT x {a, b} x frames 0..3
+  std::vector<SignHistoryRow> now;
+  for (int f : {1, 2}) {
+    SignHistoryRow row = earlier[std::size_t(2 * f + 1)];  // camera b
+    row.verdict.contrast = -1;
+    now.push_back(row);
+  }
+  SignHistoryRow other = now[0];
+  other.sign = "DOOR";
+  now.push_back(other);
+  // b rendered again in frames 1 and 2, and frame 3 too (where it now judges no sign).
+  const std::set<std::pair<std::string, int>> rendered = {{"b", 1}, {"b", 2}, {"b", 3}};
+  const std::vector<SignHistoryRow> m = merge_sign_history(earlier, now, rendered);
+  std::vector<std::string> keys;
+  for (const auto& r : m) keys.push_back(r.sign + "/" + r.camera + "/" + std::to_string(r.frame));
+  EXPECT_EQ(keys,
+            (std::vector<std::string>{"EXIT/a/0", "EXIT/b/0", "EXIT/a/1", "EXIT/b/1", "EXIT/a/2", "EXIT/b/2", "EXIT/a/3",
+                                      "DOOR/b/1"}));
+  EXPECT_EQ(m[3].verdict.contrast, -1);  // replaced in place
+  EXPECT_EQ(m[2].verdict.contrast, earlier[2].verdict.contrast);
 }
 
 }  // namespace

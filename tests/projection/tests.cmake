@@ -17,6 +17,7 @@ vst_test(projection_image_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/image_test.cpp 
 vst_test(projection_stage_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/stage_test.cpp ${VST_PROJECTION_TEST_UTIL}
          LIBS vst_projection LABELS unit)
 vst_test(projection_corridor_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/corridor_test.cpp LIBS vst_projection vst_solver LABELS slow)
+vst_test(projection_json_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/json_test.cpp LIBS vst_projection LABELS unit)
 vst_test(projection_sign_history_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/sign_history_test.cpp LIBS vst_projection LABELS unit)
 # Deterministic projection (issue 16): sets the OpenMP thread count itself.
 vst_test(projection_deterministic_view_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/deterministic_view_test.cpp
