@@ -9,7 +9,6 @@
 #include <cmath>
 #include <cstdio>
 #include <set>
-#include <unistd.h>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -18,6 +17,7 @@
 #include "projection/gather.h"
 #include "projection/image.h"
 #include "projection/json.h"
+#include "projection/output_staging.h"
 #include "projection/projection_metrics.h"
 #include "projection/render.h"
 #if VST_HAVE_MONTECARLO
@@ -39,43 +39,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-
-// Files go to a hidden staging folder first and move into place together (see the header).
-class Staging {
-public:
-  // A run killed before its commit leaves its staging folder: the next run clears those of
-  // processes that no longer exist.
-  explicit Staging(fs::path out) : out_(std::move(out)), dir_(out_ / (".vst-projection." + std::to_string(::getpid()))) {
-    remove_stale_temporaries(out_, ".vst-projection.");
-  }
-  Staging(const Staging&) = delete;
-  Staging& operator=(const Staging&) = delete;
-  ~Staging() {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
-  fs::path path(const fs::path& rel) {
-    rel_.push_back(rel);
-    return dir_ / rel;
-  }
-  std::vector<fs::path> commit() {
-    std::vector<fs::path> done;
-    for (const fs::path& rel : rel_) {
-      std::error_code ec;
-      fs::create_directories((out_ / rel).parent_path(), ec);
-      fs::rename(dir_ / rel, out_ / rel, ec);
-      if (ec)
-        throw Error(ErrorCategory::Io, "cannot move the finished output into place: " + ec.message(),
-                    {(out_ / rel).string()});
-      done.push_back(out_ / rel);
-    }
-    return done;
-  }
-
-private:
-  fs::path out_, dir_;
-  std::vector<fs::path> rel_;
-};
 
 std::string frame_tag(std::size_t i) {
   char buf[16];
