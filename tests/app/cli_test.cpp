@@ -19,20 +19,10 @@ struct CliRun {
   std::string output;  // stdout + stderr
 };
 
-CliRun run_vst(const std::string& args) {
-  const std::string cmd = std::string(VST_BINARY) + " " + args + " 2>&1";
-  CliRun r{0, {}};
-  FILE* p = ::popen(cmd.c_str(), "r");
-  char buf[4096];
-  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) r.output.append(buf, n);
-  const int st = ::pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : 128;
-  return r;
-}
-
-// The same, run in `dir` (relative paths on the command line resolve against it).
-CliRun run_vst_in(const fs::path& dir, const std::string& args) {
-  const std::string cmd = "cd '" + dir.string() + "' && " + std::string(VST_BINARY) + " " + args + " 2>&1";
+// dir: where it runs (relative paths on the command line resolve against it); "": here.
+CliRun run_vst(const std::string& args, const fs::path& dir = {}) {
+  const std::string cd = dir.empty() ? std::string() : "cd '" + dir.string() + "' && ";
+  const std::string cmd = cd + std::string(VST_BINARY) + " " + args + " 2>&1";
   CliRun r{0, {}};
   FILE* p = ::popen(cmd.c_str(), "r");
   char buf[4096];
@@ -50,6 +40,10 @@ fs::path temp_dir(const std::string& name) {
 }
 
 void write(const fs::path& p, const std::string& s) { std::ofstream(p) << s; }
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
 
 const std::string kBox = R"(schema = 1
 [mesh]
@@ -64,6 +58,18 @@ max = [1.2, 0.5, 0.5]
 [medium]
 type = "homogeneous"
 value = 1e-5
+)";
+// A point light and a small camera "view" for kBox.
+const std::string kLitView = R"([[light]]
+type = "point"
+position = [1.5, 0.5, 0.9]
+intensity = 100
+[[camera]]
+name = "view"
+position = [0.2, 0.5, 0.5]
+look_at = [2, 0.5, 0.5]
+resolution = [16, 12]
+samples_per_pixel = 1
 )";
 }  // namespace
 
@@ -180,17 +186,7 @@ TEST(Cli, OverrideChangesTheMesh) {
 
 TEST(Cli, RunWritesImagesSensorsAndMetrics) {
   const fs::path d = temp_dir("run");
-  write(d / "case.toml", kBox + R"([[light]]
-type = "point"
-position = [1.5, 0.5, 0.9]
-intensity = 100
-[[camera]]
-name = "view"
-position = [0.2, 0.5, 0.5]
-look_at = [2, 0.5, 0.5]
-resolution = [16, 12]
-samples_per_pixel = 1
-[[sensor]]
+  write(d / "case.toml", kBox + kLitView + R"([[sensor]]
 name = "floor"
 min = [0.1, 0.1, 0.05]
 max = [1.9, 0.9, 0.05]
@@ -203,8 +199,7 @@ resolution = [6, 3]
     EXPECT_TRUE(fs::exists(d / "out" / f)) << f;
   // The default solver (zone) ran and says what it did and what the scene did not need.
   EXPECT_NE(r.output.find("solve zone frame"), std::string::npos) << r.output;
-  std::ifstream metrics(d / "out" / "metrics.json");
-  const std::string m((std::istreambuf_iterator<char>(metrics)), std::istreambuf_iterator<char>());
+  const std::string m = slurp(d / "out" / "metrics.json");
   EXPECT_NE(m.find("\"solution\": \"zone\""), std::string::npos) << m.substr(0, 400);
   // A second run refuses before it starts, so neither mesh.h5 nor the images change.
   const auto before = fs::last_write_time(d / "out" / "mesh.h5");
@@ -242,18 +237,7 @@ TEST(Cli, ExitCodesSeparateTheClassesOfFailure) {
 // command warns per frame and band and exits 4; `vst run` stops before the projection.
 TEST(Cli, UnconvergedSolveWarnsAndExits4UnlessAllowed) {
   const fs::path d = temp_dir("unconverged");
-  write(d / "case.toml", kBox + R"(albedo = 0.95
-[[light]]
-type = "point"
-position = [1.5, 0.5, 0.9]
-intensity = 100
-[[camera]]
-name = "view"
-position = [0.2, 0.5, 0.5]
-look_at = [2, 0.5, 0.5]
-resolution = [8, 6]
-samples_per_pixel = 1
-[solver]
+  write(d / "case.toml", kBox + "albedo = 0.95\n" + kLitView + R"([solver]
 method = "dom"
 quadrature = "S2"
 tolerance = 1e-12
@@ -298,17 +282,7 @@ max_iterations = 2
 
 // ---- many views without editing the case (issue 16) ------------------------------------------
 namespace {
-const std::string kViews = kBox + R"([[light]]
-type = "point"
-position = [1.5, 0.5, 0.9]
-intensity = 100
-[[camera]]
-name = "view"
-position = [0.2, 0.5, 0.5]
-look_at = [2, 0.5, 0.5]
-resolution = [16, 12]
-samples_per_pixel = 1
-[[camera_path]]
+const std::string kViews = kBox + kLitView + R"([[camera_path]]
 name = "walk"
 points = [[0.3, 0.7, 0.6], [1.7, 0.7, 0.6]]
 spacing = 1.0
@@ -317,11 +291,6 @@ samples_per_pixel = 1
 [solver]
 method = "none"
 )";
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
 
 std::size_t count(const std::string& text, const std::string& needle) {
   std::size_t n = 0;
@@ -397,7 +366,7 @@ TEST(Cli, ViewsAndCameraPathsMergeIntoMetricsAndBadOptionsChangeNothing) {
 TEST(Cli, OutputFolderFromEveryPlaceOnTheCommandLine) {
   const fs::path d = temp_dir("output_dir");
   write(d / "case.toml", kViews);
-  ASSERT_EQ(run_vst_in(d, "mesh -q -o rel case.toml").status, 0);
+  ASSERT_EQ(run_vst("mesh -q -o rel case.toml", d).status, 0);
   ASSERT_TRUE(fs::exists(d / "rel" / "mesh.h5"));
   EXPECT_FALSE(fs::exists(d / "out"));
   for (const std::string& args :
@@ -405,19 +374,19 @@ TEST(Cli, OutputFolderFromEveryPlaceOnTheCommandLine) {
         std::string("project -q case.toml -o rel --overwrite"),
         std::string("project -q --output-dir=rel --overwrite case.toml"),
         std::string("project -q --camera view -o ./rel/ case.toml")}) {
-    const CliRun r = run_vst_in(d, args);
+    const CliRun r = run_vst(args, d);
     EXPECT_EQ(r.status, 0) << args << "\n" << r.output;
   }
   EXPECT_TRUE(fs::exists(d / "rel" / "metrics.json"));
   EXPECT_TRUE(fs::exists(d / "rel" / "images" / "walk_000_f0000.exr"));
   EXPECT_FALSE(fs::exists(d / "out"));
-  const CliRun eq = run_vst_in(d, "project -q -o=rel case.toml");
+  const CliRun eq = run_vst("project -q -o=rel case.toml", d);
   EXPECT_EQ(eq.status, 1) << eq.output;
   EXPECT_NE(eq.output.find("write -o DIR or --output-dir=DIR"), std::string::npos) << eq.output;
   EXPECT_FALSE(fs::exists(d / "=rel"));
   // The mesh in the case's own folder, -o elsewhere: the message says both.
-  ASSERT_EQ(run_vst_in(d, "mesh -q case.toml").status, 0);
-  const CliRun other = run_vst_in(d, "project -q -o elsewhere case.toml");
+  ASSERT_EQ(run_vst("mesh -q case.toml", d).status, 0);
+  const CliRun other = run_vst("project -q -o elsewhere case.toml", d);
   EXPECT_EQ(other.status, 1) << other.output;
   EXPECT_NE(other.output.find("given by -o (" + (d / "elsewhere").string() + ")"), std::string::npos) << other.output;
   EXPECT_NE(other.output.find("output folder " + (d / "out").string() + " holds one"), std::string::npos) << other.output;
