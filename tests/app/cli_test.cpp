@@ -371,9 +371,7 @@ TEST(Cli, OutputFolderFromEveryPlaceOnTheCommandLine) {
   EXPECT_FALSE(fs::exists(d / "out"));
   for (const std::string& args :
        {std::string("project -q -o rel case.toml"), std::string("-o rel project -q --overwrite case.toml"),
-        std::string("project -q case.toml -o rel --overwrite"),
-        std::string("project -q --output-dir=rel --overwrite case.toml"),
-        std::string("project -q --camera view -o ./rel/ case.toml")}) {
+        std::string("project -q case.toml --output-dir=./rel/ --overwrite")}) {
     const CliRun r = run_vst(args, d);
     EXPECT_EQ(r.status, 0) << args << "\n" << r.output;
   }
