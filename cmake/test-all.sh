@@ -4,7 +4,7 @@
 #   - the Release tree builds vst and the validation test programs and runs the validation
 #     tests that are not slow (the manifest's comparisons at full speed); it is also the tree
 #     that is packaged (.ci/package);
-#   - the sanitizer tree (.ci/sanitize: the same -O3 with ASan + UBSan, warnings as errors)
+#   - the sanitizer tree (.ci/sanitize: -O1 with ASan + UBSan, warnings as errors)
 #     builds and runs the unit and regression tests;
 #   - the fuzz tree (.ci/fuzz ci: clang, fixed seed and executions, about 30 s per target)
 #     fuzzes every reader.

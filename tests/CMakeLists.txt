@@ -5,7 +5,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # CI runs every test once (cmake/test-all.sh): the unit and regression tests in the sanitizer
-# tree (.ci/sanitize: the same -O3 with ASan + UBSan), the validation tests in the Release tree.
+# tree (.ci/sanitize: -O1 with ASan + UBSan), the validation tests in the Release tree.
 # Each tree builds only its own programs and the vst binary they run:
 #   vst_unit_regression_tests   unit + regression programs (sanitizer tree)
 #   vst_validation_tests        validation programs that are not slow (Release tree)
@@ -43,6 +43,21 @@ function(vst_test name)
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "${T_LABELS}"
                        DISCOVERY_TIMEOUT 60)
 endfunction()
+
+# vst_test_library(<name> SOURCES ... LIBS ...): a test-only helper (scene builders, fixtures)
+# compiled once and linked into every test program that uses it, instead of once per program.
+function(vst_test_library name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_library(${name} STATIC ${T_SOURCES})
+  target_link_libraries(${name} PUBLIC ${T_LIBS} PRIVATE vst_warnings)
+  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
+endfunction()
+# The structured test mesher (no TetGen) and the scenes several folders share.
+vst_test_library(vst_test_structured_mesh SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/mesh/field/structured_mesh.cpp LIBS vst_mesh_core)
+vst_test_library(vst_test_direct_scenes SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/solver/direct/scenes.cpp
+                 LIBS vst_solver_direct vst_test_structured_mesh)
+vst_test_library(vst_test_projection_scenes SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/projection/scene_fixture.cpp
+                 LIBS vst_projection vst_test_structured_mesh)
 
 file(GLOB_RECURSE VST_TEST_CMAKE_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests.cmake)
 foreach(f ${VST_TEST_CMAKE_FILES})

@@ -3,6 +3,5 @@
 vst_test(tet_walker_test
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/tet_walker_test.cpp
           ${CMAKE_CURRENT_LIST_DIR}/tet_walker_degenerate_test.cpp
-          ${CMAKE_CURRENT_LIST_DIR}/structured_mesh.cpp
           ${CMAKE_CURRENT_LIST_DIR}/walk_checks.cpp
-  LIBS vst_mesh_field LABELS unit)
+  LIBS vst_test_structured_mesh vst_mesh_field LABELS unit)

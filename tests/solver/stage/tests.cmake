@@ -1,10 +1,8 @@
 # solver/stage: the frame problem (surfaces, direct inputs) and the solution file. Meshes come
 # from the structured test generator, so no TetGen is needed.
-set(VST_STAGE_TEST_SCENES ${PROJECT_SOURCE_DIR}/tests/solver/direct/scenes.cpp
-    ${PROJECT_SOURCE_DIR}/tests/mesh/field/structured_mesh.cpp)
 foreach(t frame_problem solution_file)
-  vst_test(stage_${t}_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/${t}_test.cpp ${VST_STAGE_TEST_SCENES}
-           LIBS vst_solver_frame LABELS unit)
+  vst_test(stage_${t}_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/${t}_test.cpp
+           LIBS vst_test_direct_scenes vst_solver_frame LABELS unit)
 endforeach()
 vst_test(stage_convergence_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/convergence_test.cpp LIBS vst_solver_stage LABELS unit)
 target_link_libraries(stage_solution_file_test PRIVATE hdf5::hdf5)  # crafts float64 and damaged files
