@@ -18,12 +18,12 @@
 // |---------------------------------------------|----------------------------------------------|
 // | the node lies in tet k                      | e^{-beta_k r} (exact: one straight chord)    |
 // | every vertex of k (weight > 1e-12) sees n   | e^{-g(x) r}, g barycentric from the vertices |
-// | some vertex blocked (a shadow edge crosses) | single scattering: V e^{-g r} on the tet's   |
-// |                                             | order-m lattice (light_depth.h), at least m  |
-// |                                             | panels per segment; wall hit: an exact walk  |
-// |                                             | (Transmittance::along)                       |
+// | some vertex blocked (a shadow edge crosses) | single scattering: the segment cut at the    |
+// |                                             | tet's shadow plane (light_depth.h), its lit  |
+// |                                             | part with g from the seen vertices; wall     |
+// |                                             | hit: an exact walk (Transmittance::along)    |
 // So a shadow on a wall is as sharp as the exact walk that draws it, and a shadow edge in the
-// smoke (a light shaft's side) is resolved to 1/m of the tet size with no walk per view ray.
+// smoke (a light shaft's side) is as sharp as the fitted plane, with no walk per view ray.
 // Limits: a shadow that falls wholly between a tet's vertices (an obstruction smaller than the
 // tets around it), or light that reaches a tet all of whose vertices are blocked (a slit
 // narrower than the tets), is missed; the mesher's refinement near obstructions keeps those rare.
