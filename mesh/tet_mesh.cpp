@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
+#include <limits>
 #include <numbers>
 #include <string>
 #include <unordered_map>
@@ -183,6 +185,88 @@ void validate_topology(const TetMesh& m) {
       }
     }
   }
+}
+
+namespace {
+// The 21-bit integer spread so that its bits sit at every third position (Morton order).
+std::uint64_t spread_bits(std::uint64_t x) {
+  x &= 0x1fffff;
+  x = (x | x << 32) & 0x1f00000000ffffull;
+  x = (x | x << 16) & 0x1f0000ff0000ffull;
+  x = (x | x << 8) & 0x100f00f00f00f00full;
+  x = (x | x << 4) & 0x10c30c30c30c30c3ull;
+  x = (x | x << 2) & 0x1249249249249249ull;
+  return x;
+}
+}  // namespace
+
+std::vector<std::int32_t> order_for_locality(TetMesh& m) {
+  const std::size_t n = m.tets.size();
+  if (n == 0) {
+    std::vector<std::int32_t> same(m.points.size());
+    for (std::size_t v = 0; v < same.size(); ++v) same[v] = std::int32_t(v);
+    return same;
+  }
+  const bool connected = m.neighbors.size() == n;
+  glm::dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
+  for (const auto& p : m.points) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  const glm::dvec3 scale = double((1 << 21) - 1) / glm::max(hi - lo, glm::dvec3(1e-300));
+  std::vector<std::uint64_t> code(n);
+  for (std::size_t t = 0; t < n; ++t) {
+    const glm::dvec3 q = (m.tet_centroid(t) - lo) * scale;
+    code[t] = spread_bits(std::uint64_t(q.x)) | spread_bits(std::uint64_t(q.y)) << 1 | spread_bits(std::uint64_t(q.z)) << 2;
+  }
+  std::vector<std::int32_t> order(n);  // new tet index -> old
+  for (std::size_t t = 0; t < n; ++t) order[t] = std::int32_t(t);
+  std::stable_sort(order.begin(), order.end(), [&](std::int32_t a, std::int32_t b) { return code[a] < code[b]; });
+
+  // Points in order of first use by the sorted tets (unused points keep their relative order
+  // at the end, so nothing is lost).
+  std::vector<std::int32_t> new_point(m.points.size(), -1);
+  std::vector<glm::dvec3> points;
+  points.reserve(m.points.size());
+  std::vector<std::array<std::int32_t, 4>> tets(n);
+  for (std::size_t t = 0; t < n; ++t)
+    for (int k = 0; k < 4; ++k) {
+      const std::int32_t v = m.tets[std::size_t(order[t])][std::size_t(k)];
+      if (new_point[std::size_t(v)] < 0) {
+        new_point[std::size_t(v)] = std::int32_t(points.size());
+        points.push_back(m.points[std::size_t(v)]);
+      }
+      tets[t][std::size_t(k)] = new_point[std::size_t(v)];
+    }
+  for (std::size_t v = 0; v < m.points.size(); ++v)
+    if (new_point[v] < 0) {
+      new_point[v] = std::int32_t(points.size());
+      points.push_back(m.points[v]);
+    }
+
+  // A boundary face is (owning tet, local face): both survive the renumbering.
+  std::vector<std::pair<std::int64_t, std::int32_t>> face_patch;  // (4 * new tet + face, patch)
+  if (connected) {
+    std::vector<std::int32_t> new_tet(n);
+    for (std::size_t t = 0; t < n; ++t) new_tet[std::size_t(order[t])] = std::int32_t(t);
+    for (std::size_t t = 0; t < n; ++t)
+      for (int i = 0; i < 4; ++i)
+        if (m.neighbors[t][std::size_t(i)] < 0) {
+          const std::int32_t b = -1 - m.neighbors[t][std::size_t(i)];
+          const std::int32_t patch = std::size_t(b) < m.boundary_face_patch.size() ? m.boundary_face_patch[b] : -1;
+          face_patch.emplace_back(4 * std::int64_t(new_tet[t]) + i, patch);
+        }
+  }
+  m.points = std::move(points);
+  m.tets = std::move(tets);
+  if (!connected) return new_point;
+  build_connectivity(m);
+  for (const auto& [key, patch] : face_patch) {
+    const std::int32_t nb = m.neighbors[std::size_t(key / 4)][std::size_t(key % 4)];
+    require(nb < 0, "order_for_locality: a boundary face became interior");
+    m.boundary_face_patch[std::size_t(-1 - nb)] = patch;
+  }
+  return new_point;
 }
 
 }  // namespace vst::mesh

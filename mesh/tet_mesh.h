@@ -73,6 +73,13 @@ void fill_mesh_statistics(const TetMesh& m, MeshStatistics& s);
 // more than two tets. boundary_face_patch is resized (filled with -1) for the caller.
 void build_connectivity(TetMesh& m);
 
+// Renumbers tets along a Morton (Z-order) curve of their centroids, and points in the order the
+// sorted tets first use them, so that tets and vertices close in space are close in memory
+// (a ray walk touches neighbours: fewer cache misses, and per-tet and per-vertex fields follow
+// the same order). A mesh with connectivity gets it rebuilt, each boundary face keeping its
+// patch. Deterministic: ties in the code keep the old order. Returns each old point's new index.
+std::vector<std::int32_t> order_for_locality(TetMesh& m);
+
 // Checks the invariants above; throws vst::Error(Internal) naming the first one broken.
 void validate_topology(const TetMesh& m);
 

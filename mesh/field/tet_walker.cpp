@@ -464,6 +464,10 @@ bool TetWalker::advance(TetWalk& w) const {
   const double w_j = across_entry.value;
   const double w_b = -from_j[f.c].value;
   const double w_c = from_j[f.b].value;
+  // The next step reads the record across the exit face: start loading it now, so that the
+  // visitor's work on this segment hides the memory latency (the walk is a pointer chase).
+  const std::int32_t ahead = r.across[exit_local];
+  if (ahead >= 0) __builtin_prefetch(&records_[std::size_t(ahead >> 2)]);
   w.tet_ = next;
   w.verts_ = v;
   w.exit_local_ = exit_local;

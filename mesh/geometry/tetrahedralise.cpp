@@ -210,6 +210,12 @@ TetMesh kept_mesh(const TetgenResult& out, const std::vector<bool>& keep, std::v
     }
     mesh.tets.push_back(q);
   }
+  // Tets and points in space-filling-curve order: every later pass over tets or vertices (the
+  // walks of views and solver, per-tet fields, per-vertex light depth) touches memory in the
+  // order it touches space. Before connectivity, so that the boundary faces follow too.
+  const std::vector<std::int32_t> moved = order_for_locality(mesh);
+  for (auto& v : new_index)
+    if (v >= 0) v = moved[std::size_t(v)];
   build_connectivity(mesh);  // also turns negatively oriented tets
   return mesh;
 }

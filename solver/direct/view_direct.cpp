@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 #include <glm/geometric.hpp>
@@ -16,6 +17,7 @@ namespace vst::direct {
 namespace {
 
 constexpr double kWeightFloor = 1e-12;  // barycentric weight below which a vertex does not count
+constexpr double kIsotropicPhase = 0.25 / std::numbers::pi;  // 1/sr
 
 }  // namespace
 
@@ -33,6 +35,7 @@ ViewDirect::ViewDirect(const mesh::TetWalker& walker, const MediumOptics& medium
   require(depth.num_bands() == medium.num_bands() && depth.num_vertices() == mesh_.points.size(),
           "ViewDirect: light depth of another mesh or band set");
   rule_ = optics::gauss_legendre(settings.order);
+  for (int b = 0; b < medium.num_bands(); ++b) isotropic_[std::size_t(b)] = medium.phase(b).isotropic();
 }
 
 std::uint64_t ViewDirect::exact_walks() const { return exact_walks_.load(std::memory_order_relaxed); }
@@ -158,7 +161,12 @@ BandSpectrum ViewDirect::in_scatter_path(const glm::dvec3& o, const glm::dvec3& 
   // Step 3: per scatter node, per segment, Gauss-Legendre panels in the equiangular variable.
   const double t_begin = segs.front().t0, t_end = segs.back().t1;
   const double max_du = settings_.max_panel_angle;
-  double value[optics::kMaxBands], T[optics::kMaxBands], g0[optics::kMaxBands], g1[optics::kMaxBands];
+  // An anisotropic phase function varies along the segment with the scattering angle (a
+  // forward peak sharply): one point only over an eighth of a panel there.
+  bool all_isotropic = true;
+  for (int bd = 0; bd < nb; ++bd) all_isotropic = all_isotropic && isotropic_[std::size_t(bd)];
+  const double one_point_du = all_isotropic ? max_du : 0.125 * max_du;
+  double value[optics::kMaxBands], g0[optics::kMaxBands], g1[optics::kMaxBands];
   for (std::size_t n = 0; n < depth_.nodes().size(); ++n) {
     const LightNode& node = depth_.nodes()[n];
     if (!node.for_scatter) continue;
@@ -243,51 +251,96 @@ BandSpectrum ViewDirect::in_scatter_path(const glm::dvec3& o, const glm::dvec3& 
       // Integrates [sa, sb] (inside this segment): panels no wider than max_du in u and than an
       // optical depth change of 0.5 (where the ray runs away from the node, u hardly moves while
       // the transmittances still fall: the far part of a ray), each by Gauss-Legendre.
+      // Optical depth eye -> x(s) -> node (band bd) at s, distance r from the node: the eye's
+      // part exact (beta constant in the tet), the light's part g(s) r with g as below.
+      auto depth_at = [&](int bd, double s, double r) {
+        const double f = (s - seg.t0) * inv_len;
+        double g;
+        if (in_tet) {
+          g = medium_.extinction(seg.tet, bd);
+        } else {
+          // Seen-vertex mean extinction at x (light_depth.h): their weighted sum over their weight.
+          const double wx = w0 + f * (w1 - w0);
+          g = wx > kWeightFloor ? (g0[bd] + f * (g1[bd] - g0[bd])) / wx : g_mean[bd];
+        }
+        return tau[i * nbs + std::size_t(bd)] + medium_.extinction(seg.tet, bd) * (s - seg.t0) + g * r;
+      };
+      // Integrates [sa, sb] (inside this segment) in the equiangular variable u.
       auto integrate = [&](double sa, double sb) {
         // u = atan(alpha) at the ends; the width by one arctangent of the difference formula
         // (tan(ub - ua) = (beta - alpha) / (1 + alpha beta), valid while the width is under pi/2).
         const double alpha = (sa - s_f) / h, beta = (sb - s_f) / h, den = 1.0 + alpha * beta;
         const double dua = den > 0 ? std::atan((beta - alpha) / den) : std::atan(beta) - std::atan(alpha);
         if (!(dua > 0)) return;
+        // Step A, the usual case (a segment narrower than one panel): one point at the u-midpoint
+        // for what varies slowly (the source's intensity towards x, the phase function), and the
+        // transmittance, which varies fastest, integrated exactly for a depth phi(u) fitted
+        // through its values at both ends and the midpoint. With t = (u - u_m) / du in
+        // [-1/2, 1/2], phi = phi_m + D t + 4 c t^2 (D = phi_b - phi_a, c = (phi_a + phi_b)/2 -
+        // phi_m), and  ∫ e^{-phi} du = du e^{-phi_m} sinh(D/2)/(D/2) (1 - c/3 + O(c^2, c D^2)).
+        // Accepted where |c| <= 1e-3 in every band (error ~ c^2 / 10 < 1e-7) and the segment is
+        // at most one panel wide (an eighth of one for an anisotropic phase function);
+        // otherwise Gauss-Legendre panels (step B).
+        if (dua <= one_point_du) {
+          // The angle bisector: tan((ua + ub) / 2) = (sin ua + sin ub) / (cos ua + cos ub).
+          const double ca = 1.0 / std::sqrt(1.0 + alpha * alpha), cb = 1.0 / std::sqrt(1.0 + beta * beta);
+          const double sm = std::clamp(s_f + h * (alpha * ca + beta * cb) / (ca + cb), sa, sb);
+          const glm::dvec3 x = o + sm * d, v = c - x;
+          const double r = glm::length(v);
+          if (!(r > 0)) return;
+          const glm::dvec3 wi = v / r;
+          if (!emitted(n, wi, value)) return;
+          const double ra = h / ca, rb = h / cb;  // r at both ends (h sec u)
+          double factor[optics::kMaxBands];
+          bool smooth = true;
+          for (int bd = 0; bd < nb && smooth; ++bd) {
+            const double pa = depth_at(bd, sa, ra), pm = depth_at(bd, sm, r), pb = depth_at(bd, sb, rb);
+            const double curv = 0.5 * (pa + pb) - pm, half = 0.5 * (pb - pa);
+            smooth = std::abs(curv) <= 1e-3;
+            // sinh(x)/x by its series where x is small (no cancellation), else from exp.
+            const double x2 = half * half;
+            const double sinhc = std::abs(half) < 0.5
+                ? 1.0 + x2 * (1.0 / 6.0) * (1.0 + x2 * (1.0 / 20.0) * (1.0 + x2 * (1.0 / 42.0) * (1.0 + x2 * (1.0 / 72.0))))
+                : std::sinh(half) / half;
+            factor[bd] = std::exp(-pm) * sinhc * (1.0 - curv / 3.0);
+          }
+          if (smooth) {
+            const double w = dua / h;  // ds = r^2/h du: the source's 1/r^2 cancels
+            const double mu = glm::dot(wi, d);
+            for (int bd = 0; bd < nb; ++bd) {
+              const double sig = medium_.sigma_s(seg.tet, bd);
+              if (!(sig > 0) || value[bd] == 0) continue;
+              const double p = isotropic_[std::size_t(bd)] ? kIsotropicPhase : medium_.phase(bd).eval(mu);
+              sum[bd] += factor[bd] * sig * p * value[bd] * w;
+            }
+            return;
+          }
+        }
+        // Step B: panels no wider than max_du in u and than an optical depth change of 0.5
+        // (where the ray runs away from the node, u hardly moves while the transmittances still
+        // fall: the far part of a ray), each by Gauss-Legendre.
         const double dtau = 2.0 * beta_max * (sb - sa);
-        const bool one_point = dua < 0.125 * max_du && dtau < 0.05;
-        const int panels = one_point ? 1 : std::max({1, int(std::ceil(dua / max_du)), int(std::ceil(dtau / 0.5))});
-        const int q = one_point ? 1 : int(rule_.x.size());
+        const int panels = std::max({1, int(std::ceil(dua / max_du)), int(std::ceil(dtau / 0.5))});
+        const int q = int(rule_.x.size());
         const double pw = dua / panels;
-        const double ua = one_point ? 0.0 : std::atan(alpha);
+        const double ua = std::atan(alpha);
         for (int p = 0; p < panels; ++p)
           for (int k = 0; k < q; ++k) {
-            const double xk = one_point ? 0.0 : rule_.x[std::size_t(k)], wk = one_point ? 2.0 : rule_.w[std::size_t(k)];
-            double s;
-            if (one_point) {
-              // The angle bisector: tan((ua + ub) / 2) = (sin ua + sin ub) / (cos ua + cos ub).
-              const double ca = 1.0 / std::sqrt(1.0 + alpha * alpha), cb = 1.0 / std::sqrt(1.0 + beta * beta);
-              s = std::clamp(s_f + h * (alpha * ca + beta * cb) / (ca + cb), sa, sb);
-            } else {
-              s = std::clamp(s_f + h * std::tan(ua + pw * (p + 0.5 * (1.0 + xk))), sa, sb);
-            }
+            const double xk = rule_.x[std::size_t(k)], wk = rule_.w[std::size_t(k)];
+            const double s = std::clamp(s_f + h * std::tan(ua + pw * (p + 0.5 * (1.0 + xk))), sa, sb);
             const glm::dvec3 x = o + s * d, v = c - x;
             const double r = glm::length(v);
             if (!(r > 0)) continue;
             const glm::dvec3 wi = v / r;
             if (!emitted(n, wi, value)) continue;
-            const double f = (s - seg.t0) * inv_len;
-            if (in_tet) {
-              for (int bd = 0; bd < nb; ++bd) T[bd] = medium_.extinction(seg.tet, bd) * r;  // depths
-            } else {
-              // Seen-vertex mean extinction at x (light_depth.h): their weighted sum over their weight.
-              const double wx = w0 + f * (w1 - w0);
-              for (int bd = 0; bd < nb; ++bd)
-                T[bd] = (wx > kWeightFloor ? (g0[bd] + f * (g1[bd] - g0[bd])) / wx : g_mean[bd]) * r;  // depths
-            }
             // ds = r^2 / h du: the source's 1/r^2 cancels, the weight is (pw / 2) w_k / h.
             const double w = 0.5 * pw * wk / h;
             const double mu = glm::dot(wi, d);
             for (int bd = 0; bd < nb; ++bd) {
               const double sig = medium_.sigma_s(seg.tet, bd);
               if (!(sig > 0) || value[bd] == 0) continue;
-              const double depth = tau[i * nbs + std::size_t(bd)] + medium_.extinction(seg.tet, bd) * (s - seg.t0) + T[bd];
-              sum[bd] += std::exp(-depth) * sig * medium_.phase(bd).eval(mu) * value[bd] * w;
+              const double p_mu = isotropic_[std::size_t(bd)] ? kIsotropicPhase : medium_.phase(bd).eval(mu);
+              sum[bd] += std::exp(-depth_at(bd, s, r)) * sig * p_mu * value[bd] * w;
             }
           }
       };

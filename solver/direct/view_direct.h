@@ -8,10 +8,14 @@
 // (Kulla & Fajardo 2012, eq. 4), which takes the 1/r^2 of the source out of the integrand:
 //   L_s = sum_n  ∫ T_eye(s) sigma_s(s) p(w_i . d) I_n(-w_i) T_n(s) / h du
 // (I_n: intensity of a point-like light; area node: L A_cell cos_l). The u-range of each tet
-// segment (where sigma_s, the eye's slope and the light's interpolated depth kink) is split
-// into panels of at most max_panel_angle and each integrated by Gauss-Legendre with `order`
-// points (1 point where the segment spans under an eighth of a panel). Near the foot point the
-// u-range per metre is largest (1/h), so the rule refines itself where the glow peaks.
+// segment (where sigma_s, the eye's slope and the light's interpolated depth kink) is one
+// point where it spans at most one panel (max_panel_angle; an eighth of one for an
+// anisotropic phase function): the intensity and phase at the u-midpoint, the transmittance
+// integrated exactly for an optical depth quadratic in u through its values at the ends and
+// the midpoint (accepted where its curvature is under 1e-3: error < 1e-7). Wider segments,
+// or a curved depth, take panels of at most max_panel_angle, each by Gauss-Legendre with
+// `order` points. Near the foot point the u-range per metre is largest (1/h), so the rule
+// refines itself where the glow peaks.
 //
 // The light's transmittance T_n(s) in tet k:
 // | case                                        | T_n                                          |
@@ -27,6 +31,7 @@
 // Limits: a shadow that falls wholly between a tet's vertices (an obstruction smaller than the
 // tets around it), or light that reaches a tet all of whose vertices are blocked (a slit
 // narrower than the tets), is missed; the mesher's refinement near obstructions keeps those rare.
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <span>
@@ -77,6 +82,7 @@ private:
   ViewDirectSettings settings_;
   Transmittance transmittance_;
   optics::GaussLegendreRule rule_;
+  std::array<bool, optics::kMaxBands> isotropic_{};  // per band: p = 1/(4 pi), no evaluation
   mutable std::atomic<std::uint64_t> exact_walks_{0};
 };
 

@@ -105,3 +105,89 @@ TEST(TetMesh, FaceSharedByThreeTetsIsRejected) {
   m.tets = {{0, 1, 2, 3}, {0, 2, 1, 4}, {0, 1, 2, 5}};
   EXPECT_THROW(build_connectivity(m), vst::Error);
 }
+
+namespace {
+// n^3 unit cells of six Kuhn tets, points and tets in a shuffled order (fixed seed), one patch
+// per cube side (patch = 2 axis + (normal > 0)).
+TetMesh shuffled_grid(int n) {
+  TetMesh m;
+  auto id = [n](int i, int j, int k) { return (k * (n + 1) + j) * (n + 1) + i; };
+  for (int k = 0; k <= n; ++k)
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i) m.points.push_back({double(i), double(j), double(k)});
+  const int perms[6][3] = {{1, 2, 4}, {1, 4, 2}, {2, 1, 4}, {2, 4, 1}, {4, 1, 2}, {4, 2, 1}};
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        auto corner = [&](int bits) { return id(i + (bits & 1), j + (bits >> 1 & 1), k + (bits >> 2 & 1)); };
+        for (const auto& p : perms) m.tets.push_back({corner(0), corner(p[0]), corner(p[0] + p[1]), corner(7)});
+      }
+  // Deterministic shuffles (a linear congruential sequence, Fisher-Yates).
+  std::uint64_t state = 12345;
+  auto next = [&](std::size_t bound) {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return std::size_t((state >> 33) % bound);
+  };
+  std::vector<std::int32_t> perm(m.points.size());
+  for (std::size_t v = 0; v < perm.size(); ++v) perm[v] = std::int32_t(v);
+  for (std::size_t v = perm.size(); v > 1; --v) std::swap(perm[v - 1], perm[next(v)]);
+  std::vector<glm::dvec3> points(m.points.size());
+  for (std::size_t v = 0; v < perm.size(); ++v) points[std::size_t(perm[v])] = m.points[v];
+  m.points = points;
+  for (auto& q : m.tets)
+    for (auto& v : q) v = perm[std::size_t(v)];
+  for (std::size_t t = m.tets.size(); t > 1; --t) std::swap(m.tets[t - 1], m.tets[next(t)]);
+  build_connectivity(m);
+  m.patches.resize(6);
+  for (std::size_t b = 0; b < m.boundary_faces.size(); ++b) {
+    const glm::dvec3 nrm = m.boundary_face_normal(b);
+    const int axis = std::abs(nrm.x) > 0.5 ? 0 : std::abs(nrm.y) > 0.5 ? 1 : 2;
+    m.boundary_face_patch[b] = 2 * axis + (nrm[axis] > 0 ? 1 : 0);
+  }
+  return m;
+}
+
+// Mean |t - neighbour| over interior faces: how far apart in memory neighbours sit.
+double mean_neighbour_gap(const TetMesh& m) {
+  double sum = 0;
+  std::size_t count = 0;
+  for (std::size_t t = 0; t < m.num_tets(); ++t)
+    for (int i = 0; i < 4; ++i)
+      if (m.neighbors[t][std::size_t(i)] >= 0) {
+        sum += std::abs(double(m.neighbors[t][std::size_t(i)]) - double(t));
+        ++count;
+      }
+  return sum / double(count);
+}
+}  // namespace
+
+TEST(TetMesh, OrderForLocalityKeepsTheMeshAndBringsNeighboursTogether) {
+  TetMesh m = shuffled_grid(8);  // 3072 tets
+  const TetMesh before = m;
+  const std::vector<std::int32_t> moved = order_for_locality(m);
+  validate_topology(m);
+  ASSERT_EQ(m.num_tets(), before.num_tets());
+  ASSERT_EQ(m.points.size(), before.points.size());
+  ASSERT_EQ(moved.size(), before.points.size());
+  for (std::size_t v = 0; v < moved.size(); ++v) EXPECT_EQ(m.points[std::size_t(moved[v])], before.points[v]);
+  // The same tets (as point sets), the same volume, the same boundary with the same patches.
+  double volume = 0;
+  for (std::size_t t = 0; t < m.num_tets(); ++t) volume += m.tet_volume(t);
+  EXPECT_NEAR(volume, 512.0, 1e-9);
+  ASSERT_EQ(m.boundary_faces.size(), before.boundary_faces.size());
+  for (std::size_t b = 0; b < m.boundary_faces.size(); ++b) {
+    const glm::dvec3 nrm = m.boundary_face_normal(b);
+    const int axis = std::abs(nrm.x) > 0.5 ? 0 : std::abs(nrm.y) > 0.5 ? 1 : 2;
+    EXPECT_EQ(m.boundary_face_patch[b], 2 * axis + (nrm[axis] > 0 ? 1 : 0)) << "boundary face " << b;
+  }
+  // Neighbours close in memory: the shuffled mesh has them ~n_tets/3 apart, the Morton order
+  // a few cells (measured 1029 -> 69).
+  const double gap_before = mean_neighbour_gap(before), gap_after = mean_neighbour_gap(m);
+  std::printf("mean neighbour index gap: shuffled %.1f, ordered %.1f\n", gap_before, gap_after);
+  EXPECT_LT(gap_after, 0.1 * gap_before);
+  // Deterministic: ordering again changes nothing.
+  TetMesh again = m;
+  order_for_locality(again);
+  EXPECT_EQ(again.tets, m.tets);
+  EXPECT_EQ(again.points, m.points);
+}
