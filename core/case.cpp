@@ -374,6 +374,8 @@ ProjectionSettings read_projection(TableReader r) {
   p.scatter_area_nodes = int(r.integer("scatter_area_nodes", p.scatter_area_nodes, 1, 64));
   p.panel_angle = r.in_range("panel_angle", p.panel_angle, 1e-4, 3.2);
   p.panel_order = int(r.integer("panel_order", p.panel_order, 1, 16));
+  p.far_size_ratio = r.in_range("far_size_ratio", p.far_size_ratio, 0.0, 1.0);
+  p.far_tolerance = r.in_range("far_tolerance", p.far_tolerance, 1e-9, 0.1);
   r.finish();
   return p;
 }

@@ -227,6 +227,8 @@ struct ProjectionSettings {
   int scatter_area_nodes = 2;  // deterministic: k x k nodes per area emitter for single scattering
   double panel_angle = 0.1;    // rad, deterministic: widest equiangular Gauss-Legendre panel
   int panel_order = 3;         // deterministic: Gauss-Legendre points per panel
+  double far_size_ratio = 0.2;  // deterministic: tet size / distance up to which a node joins the far field (0: off)
+  double far_tolerance = 1e-3;  // deterministic: largest relative error of the far field at a tet's centroid
   SourceLocation where;
 };
 

@@ -197,10 +197,17 @@ struct FrameScene {
                     direct::LightDepthSettings{ctx.c.projection.scatter_area_nodes, ctx.c.projection.area_nodes,
                                                ctx.direct.tolerance});
       view_direct.emplace(ctx.scene.walker, medium, ctx.scene.lights, *depth,
-                          direct::ViewDirectSettings{ctx.c.projection.panel_angle, ctx.c.projection.panel_order});
+                          direct::ViewDirectSettings{ctx.c.projection.panel_angle, ctx.c.projection.panel_order,
+                                                      direct::FarScatterSettings{ctx.c.projection.far_size_ratio, ctx.c.projection.far_tolerance}});
       scene.view_direct = &*view_direct;
       note = label + ": light depth for " + std::to_string(depth->nodes().size()) + " light nodes x " +
           std::to_string(depth->num_vertices()) + " vertices in " + std::to_string(depth->seconds()) + " s";
+      const direct::FarScatter& far = view_direct->far_field();
+      if (far.empty())
+        note += "; single-scattering far field off (" + far.off_reason() + "): every node integrated per view segment";
+      else
+        note += "; single-scattering far field: " + std::to_string(far.far_pairs()) + " (node, tet) pairs far, " +
+            std::to_string(far.near_pairs()) + " exact, in " + std::to_string(far.seconds()) + " s";
     }
     if (ctx.solution && !ctx.solution->empty()) {
       scene.solution = ctx.solution;

@@ -19,6 +19,14 @@ namespace {
 constexpr double kWeightFloor = 1e-12;  // barycentric weight below which a vertex does not count
 constexpr double kIsotropicPhase = 0.25 / std::numbers::pi;  // 1/sr
 
+// atan(x) for x >= 0: the odd Taylor series through x^13 below 0.1 (remainder x^15/15 < 7e-17
+// relative to x: as exact as libm), libm above. Most segments subtend under 0.1 rad.
+double small_atan(double x) {
+  if (!(x < 0.1)) return std::atan(x);
+  const double x2 = x * x;
+  return x * (1.0 - x2 * (1.0 / 3.0 - x2 * (1.0 / 5.0 - x2 * (1.0 / 7.0 - x2 * (1.0 / 9.0 - x2 * (1.0 / 11.0 - x2 * (1.0 / 13.0)))))));
+}
+
 }  // namespace
 
 ViewDirect::ViewDirect(const mesh::TetWalker& walker, const MediumOptics& medium, const SceneLights& lights,
@@ -36,6 +44,9 @@ ViewDirect::ViewDirect(const mesh::TetWalker& walker, const MediumOptics& medium
           "ViewDirect: light depth of another mesh or band set");
   rule_ = optics::gauss_legendre(settings.order);
   for (int b = 0; b < medium.num_bands(); ++b) isotropic_[std::size_t(b)] = medium.phase(b).isotropic();
+  for (std::size_t n = 0; n < depth.nodes().size(); ++n)
+    if (depth.nodes()[n].for_scatter) scatter_nodes_.push_back(std::uint32_t(n));
+  far_ = FarScatter(mesh_, medium, lights, depth, settings.far);
 }
 
 std::uint64_t ViewDirect::exact_walks() const { return exact_walks_.load(std::memory_order_relaxed); }
@@ -54,19 +65,7 @@ void ViewDirect::barycentric(std::int32_t t, const glm::dvec3& p, double* lambda
 
 bool ViewDirect::emitted(std::size_t n, const glm::dvec3& wi, double* value) const {
   const LightNode& node = depth_.nodes()[n];
-  const SceneLight& l = lights_[node.light];
-  const int nb = num_bands();
-  if (l.kind == SceneLight::Kind::Point) {
-    const double iy = l.point->luminous_intensity(-wi);
-    if (!(iy > 0)) return false;
-    for (int b = 0; b < nb; ++b) value[b] = l.point->chromaticity()[b] * iy;
-    return true;
-  }
-  // Area node: Lambertian cell, I = L A_cell cos_l towards -wi.
-  const double cos_l = -glm::dot(wi, node.normal);
-  if (!(cos_l > 0)) return false;
-  for (int b = 0; b < nb; ++b) value[b] = node.radiance_area[b] * cos_l;
-  return true;
+  return node_intensity(node, lights_[node.light], wi, num_bands(), value);
 }
 
 bool ViewDirect::light_transmittance(std::size_t n, const ScenePoint& x, const double* lambda, const glm::dvec3& wi,
@@ -136,8 +135,12 @@ BandSpectrum ViewDirect::in_scatter_path(const glm::dvec3& o, const glm::dvec3& 
 
   // Step 1: the eye's optical depth at each segment start (exact, piecewise-constant beta) and
   // which segments scatter at all.
-  std::vector<double> tau(segs.size() * nbs);
-  std::vector<char> scatters(segs.size(), 0);
+  // Per-thread scratch (a view calls this once per ray: no allocation per ray).
+  thread_local std::vector<double> tau, lam;
+  thread_local std::vector<char> scatters;
+  thread_local std::vector<NodeRay> node_rays;
+  tau.assign(segs.size() * nbs, 0.0);
+  scatters.assign(segs.size(), 0);
   double acc[optics::kMaxBands] = {};
   for (std::size_t i = 0; i < segs.size(); ++i) {
     const PathSegment& g = segs[i];
@@ -151,7 +154,7 @@ BandSpectrum ViewDirect::in_scatter_path(const glm::dvec3& o, const glm::dvec3& 
   }
   // Step 2: barycentrics at both ends of each scattering segment (shared by every node): the
   // interpolated light depth is affine in s inside a tet.
-  std::vector<double> lam(segs.size() * 8, 0.0);
+  lam.assign(segs.size() * 8, 0.0);
   for (std::size_t i = 0; i < segs.size(); ++i)
     if (scatters[i]) {
       barycentric(segs[i].tet, o + segs[i].t0 * d, &lam[i * 8]);
@@ -166,25 +169,36 @@ BandSpectrum ViewDirect::in_scatter_path(const glm::dvec3& o, const glm::dvec3& 
   bool all_isotropic = true;
   for (int bd = 0; bd < nb; ++bd) all_isotropic = all_isotropic && isotropic_[std::size_t(bd)];
   const double one_point_du = all_isotropic ? max_du : 0.125 * max_du;
-  double value[optics::kMaxBands], g0[optics::kMaxBands], g1[optics::kMaxBands];
-  for (std::size_t n = 0; n < depth_.nodes().size(); ++n) {
-    const LightNode& node = depth_.nodes()[n];
-    if (!node.for_scatter) continue;
+  // Step 3: per scatter node, where the ray passes it: foot point s_f, distance h, and the
+  // part [a, b] of the ray it can light.
+  const std::vector<LightNode>& nodes = depth_.nodes();
+  node_rays.resize(nodes.size());
+  for (const std::uint32_t n : scatter_nodes_) {
+    const LightNode& node = nodes[n];
     const SceneLight& light = lights_[node.light];
-    const glm::dvec3 c = node.position;
-    const double s_f = glm::dot(c - o, d);
+    NodeRay& nr = node_rays[n];
+    nr.s_f = glm::dot(node.position - o, d);
     // A ray through the source itself has an infinite integral; 1 nm keeps it finite.
-    const double h = std::max(glm::length(c - o - s_f * d), 1e-9);
-    double a = t_begin, b = t_end;
+    nr.h = std::max(glm::length(node.position - o - nr.s_f * d), 1e-9);
+    nr.a = t_begin;
+    nr.b = t_end;
     // Only the lit part of the ray scatters a spot's light (its intensity is 0 outside the cone).
-    if (light.kind == SceneLight::Kind::Point && light.cone_cos > 0 &&
-        !clip_to_cone(o, d, c, light.cone_axis, light.cone_cos, a, b))
-      continue;
-    for (std::size_t i = 0; i < segs.size(); ++i) {
-      if (!scatters[i]) continue;
+    nr.lit = !(light.kind == SceneLight::Kind::Point && light.cone_cos > 0 &&
+               !clip_to_cone(o, d, node.position, light.cone_axis, light.cone_cos, nr.a, nr.b));
+  }
+
+  // Step 4: per segment, the far field of the tet in closed form (far_scatter.h), then each
+  // node that stays exact there by the equiangular quadrature (node_segment).
+  double value[optics::kMaxBands], g0[optics::kMaxBands], g1[optics::kMaxBands];
+  auto node_segment = [&](std::size_t n, std::size_t i) {
+      const LightNode& node = nodes[n];
+      const NodeRay& nr = node_rays[n];
+      if (!nr.lit) return;
+      const glm::dvec3 c = node.position;
+      const double s_f = nr.s_f, h = nr.h;
       const PathSegment& seg = segs[i];
-      const double s0 = std::max(seg.t0, a), s1 = std::min(seg.t1, b);
-      if (!(s1 > s0)) continue;
+      const double s0 = std::max(seg.t0, nr.a), s1 = std::min(seg.t1, nr.b);
+      if (!(s1 > s0)) return;
       // Light depth mode for this segment (view_direct.h table).
       const double* l0 = &lam[i * 8];
       const double* l1 = &lam[i * 8 + 4];
@@ -204,7 +218,7 @@ BandSpectrum ViewDirect::in_scatter_path(const glm::dvec3& o, const glm::dvec3& 
       // A shadow surface crossing the tet: the frame's shadow plane there (light_depth.h).
       const bool mixed = blocked_all > 0 && blocked_all < 4;
       const double* plane = in_tet || !mixed ? nullptr : depth_.shadow_plane(n, seg.tet);
-      if (!in_tet && !plane && (used == 0 || blocked == used)) continue;
+      if (!in_tet && !plane && (used == 0 || blocked == used)) return;
       require(in_tet || plane || blocked == 0, "ViewDirect: a mixed-visibility tet without its shadow plane");
       // g from the seen vertices: g0/g1 and w0/w1 are the weighted sums and weights at both
       // ends (affine in s); their ratio is g at a point. Where no seen vertex has weight on the
@@ -236,13 +250,13 @@ BandSpectrum ViewDirect::in_scatter_path(const glm::dvec3& o, const glm::dvec3& 
         const glm::dvec3 pn(plane[0], plane[1], plane[2]);
         const double side0 = glm::dot(pn, o - c), slope = glm::dot(pn, d);
         if (slope == 0) {
-          if (!(side0 > 0)) continue;
+          if (!(side0 > 0)) return;
         } else {
           const double cross = -side0 / slope;
           if (slope > 0) v0 = std::max(v0, cross);
           else v1 = std::min(v1, cross);
         }
-        if (!(v1 > v0)) continue;
+        if (!(v1 > v0)) return;
       }
       const double inv_len = 1.0 / (seg.t1 - seg.t0);
       // Largest rate of optical depth along s (eye side beta, light side at most beta |dr/ds|).
@@ -270,7 +284,7 @@ BandSpectrum ViewDirect::in_scatter_path(const glm::dvec3& o, const glm::dvec3& 
         // u = atan(alpha) at the ends; the width by one arctangent of the difference formula
         // (tan(ub - ua) = (beta - alpha) / (1 + alpha beta), valid while the width is under pi/2).
         const double alpha = (sa - s_f) / h, beta = (sb - s_f) / h, den = 1.0 + alpha * beta;
-        const double dua = den > 0 ? std::atan((beta - alpha) / den) : std::atan(beta) - std::atan(alpha);
+        const double dua = den > 0 ? small_atan((beta - alpha) / den) : std::atan(beta) - std::atan(alpha);
         if (!(dua > 0)) return;
         // Step A, the usual case (a segment narrower than one panel): one point at the u-midpoint
         // for what varies slowly (the source's intensity towards x, the phase function), and the
@@ -345,9 +359,56 @@ BandSpectrum ViewDirect::in_scatter_path(const glm::dvec3& o, const glm::dvec3& 
           }
       };
       integrate(v0, v1);
+  };
+  for (std::size_t i = 0; i < segs.size(); ++i) {
+    if (!scatters[i]) continue;
+    const std::int32_t t = segs[i].tet;
+    if (far_.empty()) {
+      for (const std::uint32_t n : scatter_nodes_) node_segment(n, i);
+      continue;
     }
+    if (far_.has_field(t)) add_far_field(segs[i], &lam[i * 8], &lam[i * 8 + 4], &tau[i * nbs], sum);
+    for (const std::uint32_t n : far_.near_nodes(t)) node_segment(n, i);
   }
   return sum;
+}
+
+void ViewDirect::add_far_field(const PathSegment& seg, const double* l0, const double* l1, const double* tau0,
+                               BandSpectrum& sum) const {
+  // The source sigma_s/(4 pi) F(x) along the segment is quadratic in u = (s - t0) / l (F is P2
+  // in the barycentrics, which are affine in s): F = F0 L0(u) + Fm Lm(u) + F1 L1(u) with the
+  // Lagrange basis of u = 0, 1/2, 1, and the segment gives
+  //   T(eye -> t0) sigma_s/(4 pi) l ∫_0^1 F(u) e^{-tau u} du,  tau = beta l,
+  // by the moments m_k = ∫_0^1 u^k e^{-tau u} du: ∫ L0 = 2 m2 - 3 m1 + m0, ∫ Lm = 4 (m1 - m2),
+  // ∫ L1 = 2 m2 - m1.
+  const int nb = num_bands();
+  const double len = seg.t1 - seg.t0;
+  double lm[4];
+  for (int k = 0; k < 4; ++k) lm[k] = 0.5 * (l0[k] + l1[k]);
+  for (int b = 0; b < nb; ++b) {
+    const double sig = medium_.sigma_s(seg.tet, b);
+    if (!(sig > 0)) continue;
+    const double tau = medium_.extinction(seg.tet, b) * len;
+    double m0, m1, m2;
+    if (tau < 1e-2) {
+      // Series m_k = sum_j (-tau)^j / (j! (k + j + 1)) through j = 5 (remainder < tau^6/720 <
+      // 2e-15): the recurrence below loses ~k!/tau^k ulps to cancellation at small tau.
+      const double t2 = tau * tau, t3 = t2 * tau, t4 = t3 * tau, t5 = t4 * tau;
+      m0 = 1.0 - tau / 2.0 + t2 / 6.0 - t3 / 24.0 + t4 / 120.0 - t5 / 720.0;
+      m1 = 1.0 / 2.0 - tau / 3.0 + t2 / 8.0 - t3 / 30.0 + t4 / 144.0 - t5 / 840.0;
+      m2 = 1.0 / 3.0 - tau / 4.0 + t2 / 10.0 - t3 / 36.0 + t4 / 168.0 - t5 / 960.0;
+    } else {
+      // The recurrence m_k = (k m_{k-1} - e^{-tau}) / tau (relative error ~ k! eps / tau^k:
+      // < 1e-11 here).
+      const double e = std::exp(-tau), inv = 1.0 / tau;
+      m0 = -std::expm1(-tau) * inv;
+      m1 = (m0 - e) * inv;
+      m2 = (2.0 * m1 - e) * inv;
+    }
+    const double f0 = far_.eval(seg.tet, b, l0), fm = far_.eval(seg.tet, b, lm), f1 = far_.eval(seg.tet, b, l1);
+    const double integral = f0 * (2.0 * m2 - 3.0 * m1 + m0) + fm * 4.0 * (m1 - m2) + f1 * (2.0 * m2 - m1);
+    sum[b] += std::exp(-tau0[b]) * sig * kIsotropicPhase * len * integral;
+  }
 }
 
 }  // namespace vst::direct

@@ -35,10 +35,12 @@
 #include <atomic>
 #include <cstdint>
 #include <span>
+#include <vector>
 
 #include <glm/vec3.hpp>
 
 #include "solver/direct/direct_light.h"
+#include "solver/direct/far_scatter.h"
 #include "solver/direct/light_depth.h"
 
 namespace vst::direct {
@@ -46,6 +48,7 @@ namespace vst::direct {
 struct ViewDirectSettings {
   double max_panel_angle = 0.1;  // rad, largest u-width of one Gauss-Legendre panel
   int order = 3;                 // Gauss-Legendre points per panel
+  FarScatterSettings far;        // which nodes go to the per-tet far field (far_scatter.h)
 };
 
 class ViewDirect {
@@ -63,8 +66,18 @@ public:
   BandSpectrum irradiance(const ScenePoint& x, const glm::dvec3& normal) const;
   // Shadow walks taken for wall hits in mixed-visibility tets so far (a figure for the log).
   std::uint64_t exact_walks() const;
+  // The far field of single scattering (empty where it is off: see its off_reason()).
+  const FarScatter& far_field() const { return far_; }
 
 private:
+  // Where the ray passes one scatter node (in_scatter_path, step 3).
+  struct NodeRay {
+    double s_f = 0, h = 0, a = 0, b = 0;  // m: foot point, distance, lit part [a, b]
+    bool lit = false;
+  };
+  // The far field's single scattering along one segment (closed form), added to sum.
+  void add_far_field(const PathSegment& seg, const double* lambda0, const double* lambda1, const double* tau0,
+                     BandSpectrum& sum) const;
   // Barycentric coordinates of p in tet t.
   void barycentric(std::int32_t t, const glm::dvec3& p, double* lambda) const;
   // Transmittance node -> x per band (x in tet t with barycentrics lambda).
@@ -83,6 +96,8 @@ private:
   Transmittance transmittance_;
   optics::GaussLegendreRule rule_;
   std::array<bool, optics::kMaxBands> isotropic_{};  // per band: p = 1/(4 pi), no evaluation
+  std::vector<std::uint32_t> scatter_nodes_;          // nodes with for_scatter
+  FarScatter far_;
   mutable std::atomic<std::uint64_t> exact_walks_{0};
 };
 

@@ -71,4 +71,13 @@ MediumOptics grey_medium(std::size_t num_tets, double kappa, double sigma_s, dou
   return MediumOptics::homogeneous(num_tets, k, s, std::move(phase));
 }
 
+std::vector<PathSegment> walk_path(const mesh::TetWalker& walker, const glm::dvec3& o, const glm::dvec3& d) {
+  std::vector<PathSegment> path;
+  walker.walk(o, d, 1e9, -1, [&](const mesh::RaySegment& s) {
+    if (s.t1 > s.t0) path.push_back({s.tet, s.t0, s.t1});
+    return true;
+  });
+  return path;
+}
+
 }  // namespace vst::direct::testing

@@ -6,6 +6,8 @@
 #include <glm/vec3.hpp>
 
 #include "mesh/tet_mesh.h"
+#include "mesh/field/tet_walker.h"
+#include "solver/direct/direct_light.h"
 #include "solver/direct/medium_optics.h"
 #include "tests/mesh/field/structured_mesh.h"
 
@@ -20,5 +22,9 @@ mesh::TetMesh box_mesh(glm::ivec3 cells, glm::dvec3 corner, glm::dvec3 size, con
 
 // Grey homogeneous medium with one band: kappa, sigma_s (1/m) and HG g (0: isotropic).
 MediumOptics grey_medium(std::size_t num_tets, double kappa, double sigma_s, double g = 0);
+
+// The tet pieces of the ray o + s d (unit d) up to the wall, zero-length pieces dropped: the
+// path a view hands to the single-scatter estimators.
+std::vector<PathSegment> walk_path(const mesh::TetWalker& walker, const glm::dvec3& o, const glm::dvec3& d);
 
 }  // namespace vst::direct::testing

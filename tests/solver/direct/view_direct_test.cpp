@@ -23,14 +23,7 @@ using namespace vst::direct;
 
 namespace {
 
-std::vector<PathSegment> walk_path(const mesh::TetWalker& walker, const glm::dvec3& o, const glm::dvec3& d) {
-  std::vector<PathSegment> path;
-  walker.walk(o, d, 1e9, -1, [&](const mesh::RaySegment& s) {
-    if (s.t1 > s.t0) path.push_back({s.tet, s.t0, s.t1});
-    return true;
-  });
-  return path;
-}
+using direct::testing::walk_path;
 
 // Reference single scattering of point light c (isotropic intensity I) along the walked path:
 // composite Simpson with n intervals in theta (s = s_f + h tan theta, ds / r^2 = dtheta / h),
@@ -93,7 +86,7 @@ TEST(ViewDirect, HomogeneousPointLightMatchesReferenceIncludingNearLampRay) {
                     [&](const glm::dvec3&, const glm::dvec3&, double r, std::int32_t) { return std::exp(-beta * r); });
       const double got = vd.in_scatter_path(o, d, path)[0];
       if (getenv("VST_DBG")) {
-        const ViewDirect fine(sc.walker, sc.medium, sc.lights, depth, ViewDirectSettings{0.01, 6});
+        const ViewDirect fine(sc.walker, sc.medium, sc.lights, depth, ViewDirectSettings{0.01, 6, {}});
         const double ref2 =
             reference(sc.medium, path, o, d, c, I, 4000000,
                       [&](const glm::dvec3&, const glm::dvec3&, double r, std::int32_t) { return std::exp(-beta * r); });

@@ -1,0 +1,175 @@
+// The far field of single scattering (far_scatter.h).
+#include "solver/direct/far_scatter.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "core/error.h"
+
+namespace vst::direct {
+namespace {
+
+// The tet's edges in P2 order (points 4..9).
+constexpr int kEdge[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+
+// F of one node at x, distance r, with path-mean extinction g per band.
+bool node_field(const LightNode& node, const SceneLight& light, const glm::dvec3& x, const double* g, int nb,
+                double* out) {
+  const glm::dvec3 v = node.position - x;
+  const double r2 = glm::dot(v, v);
+  if (!(r2 > 0)) return false;
+  const double r = std::sqrt(r2);
+  double value[optics::kMaxBands];
+  if (!node_intensity(node, light, v / r, nb, value)) {
+    for (int b = 0; b < nb; ++b) out[b] = 0;
+    return true;
+  }
+  for (int b = 0; b < nb; ++b) out[b] = value[b] * std::exp(-g[b] * r) / r2;
+  return true;
+}
+
+}  // namespace
+
+bool node_intensity(const LightNode& node, const SceneLight& l, const glm::dvec3& wi, int nb, double* value) {
+  if (l.kind == SceneLight::Kind::Point) {
+    const double iy = l.point->luminous_intensity(-wi);
+    if (!(iy > 0)) return false;
+    for (int b = 0; b < nb; ++b) value[b] = l.point->chromaticity()[b] * iy;
+    return true;
+  }
+  // Area node: Lambertian cell, I = L A_cell cos_l towards -wi.
+  const double cos_l = -glm::dot(wi, node.normal);
+  if (!(cos_l > 0)) return false;
+  for (int b = 0; b < nb; ++b) value[b] = node.radiance_area[b] * cos_l;
+  return true;
+}
+
+double FarScatter::eval(std::int32_t t, int band, const double* l) const {
+  const float* f = field(t, band);
+  double sum = 0;
+  for (int k = 0; k < 4; ++k) sum += double(f[k]) * l[k] * (2.0 * l[k] - 1.0);
+  for (int e = 0; e < 6; ++e) sum += double(f[4 + e]) * 4.0 * l[kEdge[e][0]] * l[kEdge[e][1]];
+  return sum;
+}
+
+FarScatter::FarScatter(const mesh::TetMesh& mesh, const MediumOptics& medium, const SceneLights& lights,
+                       const LightDepth& depth, FarScatterSettings settings) {
+  require(settings.max_size_ratio >= 0 && settings.check_tolerance > 0, "FarScatterSettings: ratio >= 0, tolerance > 0");
+  require(depth.num_vertices() == mesh.points.size(), "FarScatter: light depth of another mesh");
+  if (settings.max_size_ratio == 0) {
+    off_reason_ = "far_size_ratio = 0";
+    return;
+  }
+  if (medium.is_vacuum() || !medium.scatters()) {
+    off_reason_ = "the medium does not scatter";
+    return;
+  }
+  for (int b = 0; b < medium.num_bands(); ++b)
+    if (!medium.phase(b).isotropic()) {
+      off_reason_ = "an anisotropic phase function (the far field is stored for isotropic scattering only)";
+      return;
+    }
+  const auto t_start = std::chrono::steady_clock::now();
+  bands_ = depth.num_bands();
+  const int nb = bands_;
+  const std::size_t nbs = std::size_t(nb), tets = mesh.num_tets();
+  const std::vector<LightNode>& nodes = depth.nodes();
+
+  // Step 1: each scatter node's field at every vertex it sees (shared by the tets around it).
+  std::vector<std::uint32_t> scatter;
+  for (std::size_t n = 0; n < nodes.size(); ++n)
+    if (nodes[n].for_scatter) scatter.push_back(std::uint32_t(n));
+  std::vector<double> at_vertex(scatter.size() * mesh.points.size() * nbs, 0.0);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t v = 0; v < std::int64_t(mesh.points.size()); ++v)
+    for (std::size_t i = 0; i < scatter.size(); ++i) {
+      const std::uint32_t n = scatter[i];
+      if (depth.blocked(n, std::int32_t(v))) continue;
+      double* out = &at_vertex[(i * mesh.points.size() + std::size_t(v)) * nbs];
+      if (!node_field(nodes[n], lights[nodes[n].light], mesh.points[std::size_t(v)], depth.mean_extinction(n, std::int32_t(v)),
+                      nb, out))
+        for (int b = 0; b < nb; ++b) out[b] = 0;  // a vertex at the node itself: never far (step 2)
+    }
+
+  // Step 2: per tet, which nodes are far (size rule, visibility, centroid check), and the sum
+  // of their P2 fields. Near lists are gathered per tet, then concatenated in tet order.
+  field_.assign(tets * nbs * 10, 0.0f);
+  has_field_.assign(tets, 0);
+  std::vector<std::vector<std::uint32_t>> near(tets);
+  std::uint64_t far_pairs = 0;
+#pragma omp parallel for schedule(dynamic, 256) reduction(+ : far_pairs)
+  for (std::int64_t ti = 0; ti < std::int64_t(tets); ++ti) {
+    const std::int32_t t = std::int32_t(ti);
+    const auto& tv = mesh.tets[std::size_t(t)];
+    glm::dvec3 p[10];
+    for (int k = 0; k < 4; ++k) p[k] = mesh.points[std::size_t(tv[std::size_t(k)])];
+    for (int e = 0; e < 6; ++e) p[4 + e] = 0.5 * (p[kEdge[e][0]] + p[kEdge[e][1]]);
+    const glm::dvec3 centroid = 0.25 * (p[0] + p[1] + p[2] + p[3]);
+    double diameter = 0;
+    for (int e = 0; e < 6; ++e) diameter = std::max(diameter, glm::length(p[kEdge[e][0]] - p[kEdge[e][1]]));
+    double sum[10 * optics::kMaxBands] = {};
+    bool any = false;
+    for (std::size_t i = 0; i < scatter.size(); ++i) {
+      const std::uint32_t n = scatter[i];
+      const LightNode& node = nodes[n];
+      bool far = node.tet != t && diameter <= settings.max_size_ratio * glm::length(node.position - centroid);
+      for (int k = 0; k < 4 && far; ++k) far = !depth.blocked(n, tv[std::size_t(k)]);
+      double f[10 * optics::kMaxBands];
+      if (far) {
+        // The 10 P2 values: vertices from step 1, edge midpoints with the edge-mean g.
+        for (int k = 0; k < 4; ++k)
+          for (int b = 0; b < nb; ++b) f[k * nb + b] = at_vertex[(i * mesh.points.size() + std::size_t(tv[std::size_t(k)])) * nbs + std::size_t(b)];
+        double g[optics::kMaxBands];
+        for (int e = 0; e < 6 && far; ++e) {
+          const double* ga = depth.mean_extinction(n, tv[std::size_t(kEdge[e][0])]);
+          const double* gb = depth.mean_extinction(n, tv[std::size_t(kEdge[e][1])]);
+          for (int b = 0; b < nb; ++b) g[b] = 0.5 * (ga[b] + gb[b]);
+          far = node_field(node, lights[node.light], p[4 + e], g, nb, &f[(4 + e) * nb]);
+        }
+        // The check: P2 at the centroid (vertex weight -1/8, edge weight 1/4) against the exact
+        // field there (g the vertex mean, as the exact path interpolates it).
+        double exact[optics::kMaxBands];
+        for (int b = 0; b < nb; ++b) {
+          g[b] = 0;
+          for (int k = 0; k < 4; ++k) g[b] += 0.25 * depth.mean_extinction(n, tv[std::size_t(k)])[b];
+        }
+        far = far && node_field(node, lights[node.light], centroid, g, nb, exact);
+        for (int b = 0; b < nb && far; ++b) {
+          double p2 = 0, scale = 0;
+          for (int k = 0; k < 4; ++k) p2 -= 0.125 * f[k * nb + b];
+          for (int e = 0; e < 6; ++e) p2 += 0.25 * f[(4 + e) * nb + b];
+          for (int k = 0; k < 10; ++k) scale = std::max(scale, f[k * nb + b]);
+          far = std::abs(p2 - exact[b]) <= settings.check_tolerance * std::max(exact[b], 1e-300) ||
+                (scale == 0 && exact[b] == 0);
+        }
+      }
+      if (!far) {
+        // Unseen from every vertex (and not inside): nothing to integrate, exact or not.
+        bool seen = node.tet == t;
+        for (int k = 0; k < 4 && !seen; ++k) seen = !depth.blocked(n, tv[std::size_t(k)]);
+        if (seen) near[std::size_t(t)].push_back(n);
+        continue;
+      }
+      ++far_pairs;
+      any = true;
+      for (int k = 0; k < 10; ++k)
+        for (int b = 0; b < nb; ++b) sum[b * 10 + k] += f[k * nb + b];
+    }
+    if (any) {
+      has_field_[std::size_t(t)] = 1;
+      for (int b = 0; b < nb; ++b)
+        for (int k = 0; k < 10; ++k) field_[(std::size_t(t) * nbs + std::size_t(b)) * 10 + std::size_t(k)] = float(sum[b * 10 + k]);
+    }
+  }
+  near_start_.assign(tets + 1, 0);
+  for (std::size_t t = 0; t < tets; ++t) near_start_[t + 1] = near_start_[t] + near[t].size();
+  near_.reserve(near_start_[tets]);
+  for (std::size_t t = 0; t < tets; ++t) near_.insert(near_.end(), near[t].begin(), near[t].end());
+  far_pairs_ = far_pairs;
+  seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+}
+
+}  // namespace vst::direct

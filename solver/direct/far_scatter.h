@@ -1,0 +1,83 @@
+#pragma once
+// The far field of single scattering, once per frame: where a tet is small against its
+// distance to a light node, that node's direct light over the tet is a smooth field, so the
+// sum of all such nodes is stored per tet as one quadratic (P2) field, and a view ray's segment
+// through the tet integrates it in closed form instead of visiting every node. Nodes near the
+// tet (or in its shadow edges) stay with the exact per-node quadrature (view_direct.h).
+//
+// | setting / key (`[projection]`)        | default | unit | meaning                                  |
+// |----------------------------------------|---------|------|------------------------------------------|
+// | max_size_ratio (`far_size_ratio`)      | 0.2     | -    | a node is far for a tet where the tet's  |
+// |                                        |         |      | diameter <= ratio x its distance; 0: off |
+// | check_tolerance (`far_tolerance`)      | 1e-3    | -    | and where the P2 field at the tet's      |
+// |                                        |         |      | centroid is within this of the exact one |
+//
+// The field, per band: F(x) = sum over far nodes n of I_n(-w_n) T_n(x) / r_n(x)^2 (lx: the
+// irradiance of a sphere's cross-section, "scalar irradiance" from that direction), at the 10
+// P2 points of the tet (4 vertices with the light depth's exact g, 6 edge midpoints with g the
+// mean of the edge's vertices, as the exact path interpolates it), so that along a segment
+// the source is sigma_s / (4 pi) F(x): isotropic scattering only (an anisotropic phase
+// function depends on the view direction: every node stays exact there, and the log says so).
+// Why P2: the 1/r^2 of a node is convex; linear interpolation over a tet of relative size
+// delta errs by ~delta^2 (4 % at 0.2), quadratic by ~delta^3 / 10 (0.1 %); the centroid check
+// catches what the size rule does not (a beam edge or an IES cut-off crossing the tet).
+// A node is far for a tet only if all four vertices see it (no shadow edge inside) and it does
+// not lie in the tet. Cost per frame: one emission per (node, vertex), 7 per far (node, tet).
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "mesh/tet_mesh.h"
+#include "solver/direct/light_depth.h"
+#include "solver/direct/medium_optics.h"
+#include "solver/direct/scene_lights.h"
+
+namespace vst::direct {
+
+struct FarScatterSettings {
+  double max_size_ratio = 0.2;
+  double check_tolerance = 1e-3;
+};
+
+class FarScatter {
+public:
+  FarScatter() = default;  // no far field: every node exact
+  // mesh, lights and depth as for ViewDirect (depth built from the same).
+  FarScatter(const mesh::TetMesh& mesh, const MediumOptics& medium, const SceneLights& lights, const LightDepth& depth,
+             FarScatterSettings settings = {});
+
+  bool empty() const { return near_start_.empty(); }
+  // The scatter nodes that stay exact for tet t (indices into LightDepth::nodes()).
+  std::span<const std::uint32_t> near_nodes(std::int32_t t) const {
+    return {near_.data() + near_start_[std::size_t(t)], near_.data() + near_start_[std::size_t(t) + 1]};
+  }
+  // F at the tet's P2 points for band b: [vertex 0..3, edges 01, 02, 03, 12, 13, 23] (lx).
+  const float* field(std::int32_t t, int band) const {
+    return field_.data() + (std::size_t(t) * std::size_t(bands_) + std::size_t(band)) * 10;
+  }
+  bool has_field(std::int32_t t) const { return has_field_[std::size_t(t)] != 0; }
+  // F at barycentric coordinates lambda (P2 basis).
+  double eval(std::int32_t t, int band, const double* lambda) const;
+  // Figures for the log: (node, tet) pairs far / exact, seconds to build.
+  std::uint64_t far_pairs() const { return far_pairs_; }
+  std::uint64_t near_pairs() const { return near_.size(); }
+  double seconds() const { return seconds_; }
+  // Why the far field is off (empty when it is on).
+  const std::string& off_reason() const { return off_reason_; }
+
+private:
+  int bands_ = 0;
+  std::vector<float> field_;
+  std::vector<char> has_field_;
+  std::vector<std::uint64_t> near_start_;
+  std::vector<std::uint32_t> near_;
+  std::uint64_t far_pairs_ = 0;
+  double seconds_ = 0;
+  std::string off_reason_;
+};
+
+// What a light node sends towards a point in direction -wi (wi unit, from the point to the
+// node), before transmittance and 1/r^2: cd per band; false where it sends nothing.
+bool node_intensity(const LightNode& node, const SceneLight& light, const glm::dvec3& wi, int bands, double* value);
+
+}  // namespace vst::direct
