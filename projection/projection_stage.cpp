@@ -202,12 +202,14 @@ struct FrameScene {
       scene.view_direct = &*view_direct;
       note = label + ": light depth for " + std::to_string(depth->nodes().size()) + " light nodes x " +
           std::to_string(depth->num_vertices()) + " vertices in " + std::to_string(depth->seconds()) + " s";
-      const direct::FarScatter& far = view_direct->far_field();
-      if (far.empty())
-        note += "; single-scattering far field off (" + far.off_reason() + "): every node integrated per view segment";
-      else
-        note += "; single-scattering far field: " + std::to_string(far.far_pairs()) + " (node, tet) pairs far, " +
+      // What each far field took over from the per-view node loops, or why it is off.
+      auto describe = [](const direct::FarField& far, const std::string& what, const std::string& element) {
+        if (far.empty()) return "; " + what + " far field off (" + far.off_reason() + "): every node exact per view";
+        return "; " + what + " far field: " + std::to_string(far.far_pairs()) + " (node, " + element + ") pairs far, " +
             std::to_string(far.near_pairs()) + " exact, in " + std::to_string(far.seconds()) + " s";
+      };
+      note += describe(view_direct->far_field(), "single-scattering", "tet");
+      note += describe(view_direct->far_surface(), "wall irradiance", "face");
     }
     if (ctx.solution && !ctx.solution->empty()) {
       scene.solution = ctx.solution;

@@ -15,9 +15,9 @@ namespace {
 // The tet's edges in P2 order (points 4..9).
 constexpr int kEdge[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
 
-// F of one node at x, distance r, with path-mean extinction g per band.
-bool node_field(const LightNode& node, const SceneLight& light, const glm::dvec3& x, const double* g, int nb,
-                double* out) {
+}  // namespace
+
+bool node_field(const LightNode& node, const SceneLight& light, const glm::dvec3& x, const double* g, int nb, double* out) {
   const glm::dvec3 v = node.position - x;
   const double r2 = glm::dot(v, v);
   if (!(r2 > 0)) return false;
@@ -30,8 +30,6 @@ bool node_field(const LightNode& node, const SceneLight& light, const glm::dvec3
   for (int b = 0; b < nb; ++b) out[b] = value[b] * std::exp(-g[b] * r) / r2;
   return true;
 }
-
-}  // namespace
 
 bool node_intensity(const LightNode& node, const SceneLight& l, const glm::dvec3& wi, int nb, double* value) {
   if (l.kind == SceneLight::Kind::Point) {
@@ -47,8 +45,30 @@ bool node_intensity(const LightNode& node, const SceneLight& l, const glm::dvec3
   return true;
 }
 
+void FarFieldTable::reset(std::size_t elements, int bands, int points) {
+  bands_ = bands;
+  points_ = points;
+  field_.assign(elements * std::size_t(bands) * std::size_t(points), 0.0f);
+  has_field_.assign(elements, 0);
+  near_start_.assign(elements + 1, 0);
+  near_.clear();
+}
+
+void FarFieldTable::store(std::size_t e, const double* sum) {
+  has_field_[e] = 1;
+  const std::size_t n = std::size_t(bands_) * std::size_t(points_);
+  for (std::size_t k = 0; k < n; ++k) field_[e * n + k] = float(sum[k]);
+}
+
+void FarFieldTable::set_near(const std::vector<std::vector<std::uint32_t>>& near) {
+  require(near.size() + 1 == near_start_.size(), "FarFieldTable: one near list per element");
+  for (std::size_t e = 0; e < near.size(); ++e) near_start_[e + 1] = near_start_[e] + near[e].size();
+  near_.reserve(near_start_.back());
+  for (const auto& list : near) near_.insert(near_.end(), list.begin(), list.end());
+}
+
 double FarScatter::eval(std::int32_t t, int band, const double* l) const {
-  const float* f = field(t, band);
+  const float* f = table_.field(std::size_t(t), band);
   double sum = 0;
   for (int k = 0; k < 4; ++k) sum += double(f[k]) * l[k] * (2.0 * l[k] - 1.0);
   for (int e = 0; e < 6; ++e) sum += double(f[4 + e]) * 4.0 * l[kEdge[e][0]] * l[kEdge[e][1]];
@@ -73,8 +93,7 @@ FarScatter::FarScatter(const mesh::TetMesh& mesh, const MediumOptics& medium, co
       return;
     }
   const auto t_start = std::chrono::steady_clock::now();
-  bands_ = depth.num_bands();
-  const int nb = bands_;
+  const int nb = depth.num_bands();
   const std::size_t nbs = std::size_t(nb), tets = mesh.num_tets();
   const std::vector<LightNode>& nodes = depth.nodes();
 
@@ -96,8 +115,7 @@ FarScatter::FarScatter(const mesh::TetMesh& mesh, const MediumOptics& medium, co
 
   // Step 2: per tet, which nodes are far (size rule, visibility, centroid check), and the sum
   // of their P2 fields. Near lists are gathered per tet, then concatenated in tet order.
-  field_.assign(tets * nbs * 10, 0.0f);
-  has_field_.assign(tets, 0);
+  table_.reset(tets, nb, 10);
   std::vector<std::vector<std::uint32_t>> near(tets);
   std::uint64_t far_pairs = 0;
 #pragma omp parallel for schedule(dynamic, 256) reduction(+ : far_pairs)
@@ -158,16 +176,9 @@ FarScatter::FarScatter(const mesh::TetMesh& mesh, const MediumOptics& medium, co
       for (int k = 0; k < 10; ++k)
         for (int b = 0; b < nb; ++b) sum[b * 10 + k] += f[k * nb + b];
     }
-    if (any) {
-      has_field_[std::size_t(t)] = 1;
-      for (int b = 0; b < nb; ++b)
-        for (int k = 0; k < 10; ++k) field_[(std::size_t(t) * nbs + std::size_t(b)) * 10 + std::size_t(k)] = float(sum[b * 10 + k]);
-    }
+    if (any) table_.store(std::size_t(t), sum);
   }
-  near_start_.assign(tets + 1, 0);
-  for (std::size_t t = 0; t < tets; ++t) near_start_[t + 1] = near_start_[t] + near[t].size();
-  near_.reserve(near_start_[tets]);
-  for (std::size_t t = 0; t < tets; ++t) near_.insert(near_.end(), near[t].begin(), near[t].end());
+  table_.set_near(near);
   far_pairs_ = far_pairs;
   seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
 }

@@ -25,6 +25,7 @@
 // not lie in the tet. Cost per frame: one emission per (node, vertex), 7 per far (node, tet).
 #include <cstdint>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "mesh/tet_mesh.h"
@@ -39,45 +40,74 @@ struct FarScatterSettings {
   double check_tolerance = 1e-3;
 };
 
-class FarScatter {
+// What both far fields store per element (a tet here, a boundary face in far_surface.h): the
+// summed P2 field of the far nodes at the element's P2 points (float: the field's own error is
+// 1e-3), and the list of near nodes (compressed rows).
+class FarFieldTable {
 public:
-  FarScatter() = default;  // no far field: every node exact
-  // mesh, lights and depth as for ViewDirect (depth built from the same).
-  FarScatter(const mesh::TetMesh& mesh, const MediumOptics& medium, const SceneLights& lights, const LightDepth& depth,
-             FarScatterSettings settings = {});
-
+  void reset(std::size_t elements, int bands, int points);
   bool empty() const { return near_start_.empty(); }
-  // The scatter nodes that stay exact for tet t (indices into LightDepth::nodes()).
-  std::span<const std::uint32_t> near_nodes(std::int32_t t) const {
-    return {near_.data() + near_start_[std::size_t(t)], near_.data() + near_start_[std::size_t(t) + 1]};
+  int bands() const { return bands_; }
+  const float* field(std::size_t e, int band) const {
+    return field_.data() + (e * std::size_t(bands_) + std::size_t(band)) * std::size_t(points_);
   }
-  // F at the tet's P2 points for band b: [vertex 0..3, edges 01, 02, 03, 12, 13, 23] (lx).
-  const float* field(std::int32_t t, int band) const {
-    return field_.data() + (std::size_t(t) * std::size_t(bands_) + std::size_t(band)) * 10;
+  bool has_field(std::size_t e) const { return has_field_[e] != 0; }
+  // Stores element e's field, sum[band * points + point].
+  void store(std::size_t e, const double* sum);
+  // Takes the per-element near lists (in element order).
+  void set_near(const std::vector<std::vector<std::uint32_t>>& near);
+  std::span<const std::uint32_t> near_nodes(std::size_t e) const {
+    return {near_.data() + near_start_[e], near_.data() + near_start_[e + 1]};
   }
-  bool has_field(std::int32_t t) const { return has_field_[std::size_t(t)] != 0; }
-  // F at barycentric coordinates lambda (P2 basis).
-  double eval(std::int32_t t, int band, const double* lambda) const;
-  // Figures for the log: (node, tet) pairs far / exact, seconds to build.
-  std::uint64_t far_pairs() const { return far_pairs_; }
   std::uint64_t near_pairs() const { return near_.size(); }
-  double seconds() const { return seconds_; }
-  // Why the far field is off (empty when it is on).
-  const std::string& off_reason() const { return off_reason_; }
 
 private:
-  int bands_ = 0;
+  int bands_ = 0, points_ = 0;
   std::vector<float> field_;
   std::vector<char> has_field_;
   std::vector<std::uint64_t> near_start_;
   std::vector<std::uint32_t> near_;
+};
+
+// What both far fields answer (FarScatter per tet, FarSurface per boundary face).
+class FarField {
+public:
+  bool empty() const { return table_.empty(); }
+  // The nodes that stay exact for element e (indices into LightDepth::nodes()).
+  std::span<const std::uint32_t> near_nodes(std::int32_t e) const { return table_.near_nodes(std::size_t(e)); }
+  bool has_field(std::int32_t e) const { return table_.has_field(std::size_t(e)); }
+  // Figures for the log: (node, element) pairs far / exact, seconds to build.
+  std::uint64_t far_pairs() const { return far_pairs_; }
+  std::uint64_t near_pairs() const { return table_.near_pairs(); }
+  double seconds() const { return seconds_; }
+  // Why the far field is off (empty when it is on).
+  const std::string& off_reason() const { return off_reason_; }
+
+protected:
+  FarFieldTable table_;
   std::uint64_t far_pairs_ = 0;
   double seconds_ = 0;
   std::string off_reason_;
 };
 
+class FarScatter : public FarField {
+public:
+  FarScatter() = default;  // no far field: every node exact
+  // mesh, lights and depth as for ViewDirect (depth built from the same).
+  FarScatter(const mesh::TetMesh& mesh, const MediumOptics& medium, const SceneLights& lights, const LightDepth& depth,
+             FarScatterSettings settings = {});
+  // F at barycentric coordinates lambda of tet t (P2 basis over the points vertex 0..3, edges
+  // 01, 02, 03, 12, 13, 23), band b (lx).
+  double eval(std::int32_t t, int band, const double* lambda) const;
+};
+
 // What a light node sends towards a point in direction -wi (wi unit, from the point to the
 // node), before transmittance and 1/r^2: cd per band; false where it sends nothing.
 bool node_intensity(const LightNode& node, const SceneLight& light, const glm::dvec3& wi, int bands, double* value);
+// The node's unscattered light at x, I(-w) e^{-g r} / r^2 per band (lx on a surface facing
+// it), g the path-mean extinction per band; 0 where the node sends nothing towards x, false
+// only at the node itself (r = 0).
+bool node_field(const LightNode& node, const SceneLight& light, const glm::dvec3& x, const double* g, int bands,
+                double* out);
 
 }  // namespace vst::direct

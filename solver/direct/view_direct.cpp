@@ -46,7 +46,10 @@ ViewDirect::ViewDirect(const mesh::TetWalker& walker, const MediumOptics& medium
   for (int b = 0; b < medium.num_bands(); ++b) isotropic_[std::size_t(b)] = medium.phase(b).isotropic();
   for (std::size_t n = 0; n < depth.nodes().size(); ++n)
     if (depth.nodes()[n].for_scatter) scatter_nodes_.push_back(std::uint32_t(n));
+  for (std::size_t n = 0; n < depth.nodes().size(); ++n)
+    if (depth.nodes()[n].for_surface) surface_nodes_.push_back(std::uint32_t(n));
   far_ = FarScatter(mesh_, medium, lights, depth, settings.far);
+  far_surface_ = FarSurface(mesh_, lights, depth, settings.far);
 }
 
 std::uint64_t ViewDirect::exact_walks() const { return exact_walks_.load(std::memory_order_relaxed); }
@@ -110,18 +113,38 @@ BandSpectrum ViewDirect::irradiance(const ScenePoint& x, const glm::dvec3& norma
   double lambda[4];
   barycentric(p.tet, p.position, lambda);
   double value[optics::kMaxBands], T[optics::kMaxBands];
-  for (std::size_t n = 0; n < depth_.nodes().size(); ++n) {
+  auto add_node = [&](std::size_t n) {
     const LightNode& node = depth_.nodes()[n];
-    if (!node.for_surface) continue;
     const glm::dvec3 to = node.position - p.position;
     const double r = glm::length(to);
-    if (!(r > 0)) continue;
+    if (!(r > 0)) return;
     const glm::dvec3 wi = to / r;
     const double cos_n = glm::dot(normal, wi);
-    if (!(cos_n > 0) || !emitted(n, wi, value)) continue;
-    if (!light_transmittance(n, p, lambda, wi, r, T)) continue;
+    if (!(cos_n > 0) || !emitted(n, wi, value)) return;
+    if (!light_transmittance(n, p, lambda, wi, r, T)) return;
     for (int b = 0; b < nb; ++b) sum[b] += value[b] * T[b] * cos_n / (r * r);
+  };
+  const std::int32_t face = x.boundary_face;
+  if (face < 0 || far_surface_.empty() || mesh_.boundary_face_tet[std::size_t(face)] != p.tet) {
+    for (const std::uint32_t n : surface_nodes_) add_node(n);
+    return sum;
   }
+  // On a wall face: the stored far field at the point (the face's barycentrics are the owning
+  // tet's weights of its three vertices), then the near nodes exactly.
+  if (far_surface_.has_field(face)) {
+    const auto& fv = mesh_.boundary_faces[std::size_t(face)];
+    const auto& tv = mesh_.tets[std::size_t(p.tet)];
+    double mu[3], total = 0;
+    for (int k = 0; k < 3; ++k) {
+      mu[k] = 0;
+      for (int j = 0; j < 4; ++j)
+        if (tv[std::size_t(j)] == fv[std::size_t(k)]) mu[k] = std::max(lambda[j], 0.0);
+      total += mu[k];
+    }
+    for (int k = 0; k < 3; ++k) mu[k] = total > 0 ? mu[k] / total : 1.0 / 3.0;
+    for (int b = 0; b < nb; ++b) sum[b] += far_surface_.eval(face, b, mu);
+  }
+  for (const std::uint32_t n : far_surface_.near_nodes(face)) add_node(n);
   return sum;
 }
 

@@ -41,6 +41,7 @@
 
 #include "solver/direct/direct_light.h"
 #include "solver/direct/far_scatter.h"
+#include "solver/direct/far_surface.h"
 #include "solver/direct/light_depth.h"
 
 namespace vst::direct {
@@ -62,12 +63,15 @@ public:
   // for DirectLight::in_scatter_path (sorted, contiguous, up to the wall or the cut-off).
   BandSpectrum in_scatter_path(const glm::dvec3& origin, const glm::dvec3& dir, std::span<const PathSegment> segments) const;
   // Direct irradiance (lx) on the plane of unit `normal` at x (x.tet: the tet the view ray
-  // ended in; x.boundary_face: the wall face), from the surface nodes.
+  // ended in; x.boundary_face: the wall face, whose inward normal `normal` must then be: its
+  // stored far field (far_surface.h) is used, and only the near nodes are summed), from the
+  // surface nodes.
   BandSpectrum irradiance(const ScenePoint& x, const glm::dvec3& normal) const;
   // Shadow walks taken for wall hits in mixed-visibility tets so far (a figure for the log).
   std::uint64_t exact_walks() const;
-  // The far field of single scattering (empty where it is off: see its off_reason()).
+  // The far fields of single scattering and of wall irradiance (empty where off: off_reason()).
   const FarScatter& far_field() const { return far_; }
+  const FarSurface& far_surface() const { return far_surface_; }
 
 private:
   // Where the ray passes one scatter node (in_scatter_path, step 3).
@@ -96,8 +100,9 @@ private:
   Transmittance transmittance_;
   optics::GaussLegendreRule rule_;
   std::array<bool, optics::kMaxBands> isotropic_{};  // per band: p = 1/(4 pi), no evaluation
-  std::vector<std::uint32_t> scatter_nodes_;          // nodes with for_scatter
+  std::vector<std::uint32_t> scatter_nodes_, surface_nodes_;  // nodes with for_scatter, for_surface
   FarScatter far_;
+  FarSurface far_surface_;
   mutable std::atomic<std::uint64_t> exact_walks_{0};
 };
 

@@ -12,6 +12,7 @@
 
 #include "mesh/field/tet_walker.h"
 #include "solver/direct/far_scatter.h"
+#include "solver/direct/far_surface.h"
 #include "solver/direct/light_depth.h"
 #include "solver/direct/view_direct.h"
 #include "solver/lights/point_light.h"
@@ -35,17 +36,28 @@ MediumOptics two_valued(const mesh::TetMesh& m) {
   return MediumOptics(1, kappa, sigma, {optics::PhaseFunction()});
 }
 
+// An 8 m x 2 m x 2 m box, the two-valued medium, a 100 cd bulb near one end.
+struct BulbScene {
+  mesh::TetMesh m = direct::testing::box_mesh({24, 6, 6}, {0, 0, 0}, {8, 2, 2});
+  mesh::TetWalker walker{m};
+  MediumOptics medium = two_valued(m);
+  glm::dvec3 c{1.1, 0.9, 1.7};
+  SceneLights lights;
+  std::unique_ptr<LightDepth> depth;
+  BulbScene() {
+    lights.add(std::make_unique<lights::PointLight>("bulb", c, 100.0, optics::BandSpectrum(1, 1.0)));
+    depth = std::make_unique<LightDepth>(walker, medium, lights);
+  }
+};
+
 }  // namespace
 
 TEST(FarScatter, P2FieldMatchesTheExactFieldInsideFarTets) {
-  const mesh::TetMesh m = direct::testing::box_mesh({24, 6, 6}, {0, 0, 0}, {8, 2, 2});
-  const mesh::TetWalker walker(m);
-  const MediumOptics medium = two_valued(m);
-  SceneLights lights;
-  const glm::dvec3 c(1.1, 0.9, 1.7);
-  lights.add(std::make_unique<lights::PointLight>("bulb", c, 100.0, optics::BandSpectrum(1, 1.0)));
-  const LightDepth depth(walker, medium, lights);
-  const FarScatter far(m, medium, lights, depth);
+  const BulbScene sc;
+  const mesh::TetMesh& m = sc.m;
+  const glm::dvec3 c = sc.c;
+  const LightDepth& depth = *sc.depth;
+  const FarScatter far(m, sc.medium, sc.lights, depth);
   ASSERT_FALSE(far.empty()) << far.off_reason();
   EXPECT_GT(far.far_pairs(), m.num_tets() / 2);
   EXPECT_GT(far.near_pairs(), 0u);  // the tets around the lamp stay exact
@@ -128,4 +140,38 @@ TEST(FarScatter, OffForAnAnisotropicPhaseFunction) {
   const FarScatter far(m, medium, lights, depth);
   EXPECT_TRUE(far.empty());
   EXPECT_NE(far.off_reason().find("anisotropic"), std::string::npos);
+}
+
+TEST(FarSurface, P2WallFieldMatchesTheExactIrradianceOnFarFaces) {
+  const BulbScene sc;
+  const mesh::TetMesh& m = sc.m;
+  const glm::dvec3 c = sc.c;
+  const LightDepth& depth = *sc.depth;
+  const FarSurface far(m, sc.lights, depth);
+  ASSERT_FALSE(far.empty());
+  EXPECT_GT(far.far_pairs(), m.boundary_faces.size() / 2);
+  const double points[3][3] = {{0.6, 0.2, 0.2}, {0.1, 0.45, 0.45}, {1.0, 0.0, 0.0}};
+  double worst = 0;
+  int checked = 0;
+  for (std::size_t b = 0; b < m.boundary_faces.size(); ++b) {
+    if (!far.has_field(std::int32_t(b)) || !far.near_nodes(std::int32_t(b)).empty()) continue;
+    const auto& fv = m.boundary_faces[b];
+    const glm::dvec3 n = -m.boundary_face_normal(b);
+    for (const auto& mu : points) {
+      glm::dvec3 x(0);
+      double g = 0;
+      for (int k = 0; k < 3; ++k) {
+        x += mu[k] * m.points[std::size_t(fv[std::size_t(k)])];
+        g += mu[k] * depth.mean_extinction(0, fv[std::size_t(k)])[0];
+      }
+      const double r = glm::length(c - x);
+      const double exact = 100.0 * std::exp(-g * r) * glm::dot(n, (c - x) / r) / (r * r);
+      worst = std::max(worst, std::abs(far.eval(std::int32_t(b), 0, mu) / exact - 1));
+      ++checked;
+    }
+  }
+  std::printf("P2 wall field: %d points on %llu far (node, face) pairs, worst relative error %.2e\n", checked,
+              static_cast<unsigned long long>(far.far_pairs()), worst);
+  ASSERT_GT(checked, 300);
+  EXPECT_LT(worst, 3e-3);
 }

@@ -155,26 +155,37 @@ TEST(ViewDirect, ShadowOfAnObstructionMatchesExactShadowWalks) {
   EXPECT_EQ(vd.exact_walks(), 0u);
   EXPECT_LT(std::abs(got / ref - 1), 1e-3);
 
-  // Wall irradiance: every boundary face's centroid against the exact formula (one shadow walk).
+  // Wall irradiance: every boundary face's centroid against the exact formula (one shadow walk),
+  // with every node exact (far field off) and with the stored far field (far_surface.h).
   const DirectLight dl(sc.walker, sc.medium, sc.lights);
-  double worst = 0;
-  int shaded = 0, missed = 0;
-  for (std::size_t b = 0; b < m.boundary_faces.size(); ++b) {
-    glm::dvec3 x(0);
-    for (int k = 0; k < 3; ++k) x += m.points[std::size_t(m.boundary_faces[b][std::size_t(k)])] / 3.0;
-    const ScenePoint p{x, m.boundary_face_tet[b], std::int32_t(b)};
-    const glm::dvec3 n = -m.boundary_face_normal(b);
-    const double e_ref = dl.irradiance(p, n, 1)[0], e = vd.irradiance(p, n)[0];
-    const double rel = std::abs(e - e_ref) / std::max(e_ref, 1e-3);
-    // A shadow sliver wholly inside a face whose 3 vertices see the lamp (the block's corner
-    // grazing past, view_direct.h "Limits") is missed; everything else agrees to rounding.
-    if (rel > 1e-9 && e_ref == 0 && e > 0) ++missed;
-    else worst = std::max(worst, rel);
-    shaded += e_ref == 0 && glm::dot(n, c - x) > 0;
+  ViewDirectSettings exact_settings;
+  exact_settings.far.max_size_ratio = 0;
+  const ViewDirect all_exact(sc.walker, sc.medium, sc.lights, depth, exact_settings);
+  ASSERT_TRUE(all_exact.far_surface().empty());
+  ASSERT_GT(vd.far_surface().far_pairs(), 0u);
+  for (const ViewDirect* view : {&all_exact, &vd}) {
+    double worst = 0;
+    int shaded = 0, missed = 0;
+    for (std::size_t b = 0; b < m.boundary_faces.size(); ++b) {
+      glm::dvec3 x(0);
+      for (int k = 0; k < 3; ++k) x += m.points[std::size_t(m.boundary_faces[b][std::size_t(k)])] / 3.0;
+      const ScenePoint p{x, m.boundary_face_tet[b], std::int32_t(b)};
+      const glm::dvec3 n = -m.boundary_face_normal(b);
+      const double e_ref = dl.irradiance(p, n, 1)[0], e = view->irradiance(p, n)[0];
+      const double rel = std::abs(e - e_ref) / std::max(e_ref, 1e-3);
+      // A shadow sliver wholly inside a face whose 3 vertices see the lamp (the block's corner
+      // grazing past, view_direct.h "Limits") is missed; everything else agrees to rounding.
+      if (rel > 1e-9 && e_ref == 0 && e > 0) ++missed;
+      else worst = std::max(worst, rel);
+      shaded += e_ref == 0 && glm::dot(n, c - x) > 0;
+    }
+    const bool far = view == &vd;
+    std::printf("wall irradiance (%s): worst relative difference %.2e over %zu faces (%d in shadow, %d slivers missed)\n",
+                far ? "far field" : "every node exact", worst, m.boundary_faces.size(), shaded, missed);
+    EXPECT_GT(shaded, 0);
+    EXPECT_LE(missed, int(m.boundary_faces.size() / 100));
+    // Exact: rounding. Far field: the centroid is where it was checked against the exact field
+    // (far_tolerance 1e-3), plus its float storage.
+    EXPECT_LT(worst, far ? 1.001e-3 : 1e-9);
   }
-  std::printf("wall irradiance: worst relative difference %.2e over %zu faces (%d in shadow, %d slivers missed)\n", worst,
-              m.boundary_faces.size(), shaded, missed);
-  EXPECT_GT(shaded, 0);
-  EXPECT_LE(missed, int(m.boundary_faces.size() / 100));
-  EXPECT_LT(worst, 1e-9);
 }
