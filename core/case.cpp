@@ -406,6 +406,7 @@ Case parse_case(const std::string& text, const fs::path& file, const std::vector
   for (const auto& o : overrides) apply_override(root, o);
 
   Case c;
+  c.stated = detail::stated_keys(root);
   c.file = file;
   c.folder = file.has_parent_path() ? file.parent_path() : fs::path(".");
   const std::string fname = file.string();

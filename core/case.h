@@ -248,6 +248,10 @@ struct Case {
   std::vector<Sensor> sensors;
   OutputSettings output;
   ProjectionSettings projection;
+  // Every key the file states after -D overrides, flattened ("solver.tolerance" -> "1e-08",
+  // "material.0.reflectance" -> "[0.6, 0.6, 0.58]"): what a stage's result is made from
+  // (core/stage_key.h), so a later run can tell whether that result still holds.
+  std::map<std::string, std::string> stated;
 
   int material_index(const std::string& name) const;       // -1 if absent
   std::vector<std::filesystem::path> input_files() const;  // the case and every file it names

@@ -5,6 +5,7 @@
 // core/case*.cpp: toml++ types do not leave this header's users.
 #include <array>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <set>
 #include <string>
@@ -83,5 +84,9 @@ private:
 // (camera_path_views); c: the case read so far, for a target given by name.
 Camera read_camera(TableReader r);
 std::vector<Camera> read_camera_path(TableReader r, const Case& c);
+
+// Every key the document states, flattened ("material.1.reflectance" -> "[0.6, 0.6, 0.58]"):
+// Case::stated (core/stage_key.cpp).
+std::map<std::string, std::string> stated_keys(const toml::table& root);
 
 }  // namespace vst::detail
