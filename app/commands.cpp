@@ -11,6 +11,7 @@
 #include "app/resource_check.h"
 #include "core/file_exists.h"
 #include "core/case.h"
+#include "core/stage_key.h"
 #include "core/error.h"
 #include "mesh/fds/fds_case.h"
 #include "mesh/geometry/boundary.h"
@@ -123,6 +124,19 @@ int cmd_mesh(const Options& o) {
   return 0;
 }
 
+namespace {
+
+// What differs between the settings mesh.h5 was made from and the case's (mesh_key), "" if
+// nothing; a file of an earlier VST without a key is compared by the case file's bytes.
+std::string mesh_differences(const mesh::MeshFile& m, const Case& c) {
+  const auto key = m.provenance.find("stage_key");
+  if (key != m.provenance.end()) return describe_differences(parse_stage_key(key->second), mesh::mesh_key(c));
+  const auto it = m.provenance.find("hash:" + c.file.filename().string());
+  return it != m.provenance.end() && it->second != mesh::file_hash(c.file) ? "the case file changed" : "";
+}
+
+}  // namespace
+
 // A folder given with -o is relative to the current folder, the case's [output] dir to the
 // case's: when they differ, the message says which was looked in and where a mesh.h5 is.
 mesh::MeshFile read_stage_mesh(const Options& o, const Case& c, const fs::path& out) {
@@ -141,23 +155,41 @@ mesh::MeshFile read_stage_mesh(const Options& o, const Case& c, const fs::path& 
     throw Error(ErrorCategory::InputFile, message + ": run 'vst mesh' first", {mesh_path.string()});
   }
   mesh::MeshFile m = mesh::read_mesh_file(mesh_path);
-  // A mesh made from another version of the case would silently render the wrong scene.
-  const auto it = m.provenance.find("hash:" + c.file.filename().string());
-  if (it != m.provenance.end() && it->second != mesh::file_hash(c.file))
-    spdlog::warn("the case file changed since mesh.h5 was made; re-run 'vst mesh' if the geometry or medium changed");
+  // A mesh made from other settings would silently render the wrong scene.
+  const std::string differs = mesh_differences(m, c);
+  if (!differs.empty()) spdlog::warn("mesh.h5 was made from other settings ({}): re-run 'vst mesh'", differs);
   return m;
 }
+
+namespace {
+
+// The --frame / --resume request of `vst solve` and `vst run` (solver/stage/solve_stage.h).
+solver::SolveRequest solve_request(const Options& o, const Case& c) {
+  solver::SolveRequest r;
+  if (o.frame >= 0) r.frame = o.frame;
+  r.resume = o.resume;
+  r.overwrite = o.overwrite || c.output.overwrite;
+  return r;
+}
+
+void log_solve(const solver::SolveReport& report) {
+  for (const auto& n : report.notes) spdlog::info("left out: {}", n);
+  spdlog::info("solver stage: {:.2f} s ({} frame(s) solved, {} reused; writing solution.h5 {:.2f} s)", report.seconds,
+               report.solved.size(), report.reused.size(), report.seconds_writing);
+}
+
+}  // namespace
 
 int cmd_solve(const Options& o) {
   const Case c = load_checked_case(o);
   const fs::path out = output_dir(o, c);
   const mesh::MeshFile m = read_stage_mesh(o, c, out);
-  check_overwrite(o, c, out / "solution.h5");
+  const solver::SolveRequest request = solve_request(o, c);
+  // --frame and --resume add to a file of the same settings (the stage refuses another one).
+  if (!request.frame && !request.resume) check_overwrite(o, c, out / "solution.h5");
   ConsoleProgress progress(o.quiet);
-  const auto report = solver::run_solver_stage(c, m, out, &progress);
-  for (const auto& n : report.notes) spdlog::info("left out: {}", n);
-  for (const auto& f : report.files) spdlog::info("wrote {}", f.string());
-  spdlog::info("solver stage: {:.2f} s", report.seconds);
+  const auto report = solver::run_solver_stage(c, m, out, &progress, request);
+  log_solve(report);
   check_converged(o, report, out);
   return 0;
 }
@@ -243,29 +275,65 @@ int cmd_project(const Options& o) {
   return project(o, c, m, s ? &s->solution : nullptr, cameras, partial);
 }
 
+namespace {
+
+// vst run --resume: the folder's mesh.h5 when it was made from the case's mesh settings
+// (mesh_key); nullopt when there is none, or (with --overwrite) when it must be made again.
+// One of other settings is refused without --overwrite: its frames would not be reused.
+std::optional<mesh::MeshFile> resumable_mesh(const Options& o, const Case& c, const fs::path& out) {
+  const fs::path path = out / "mesh.h5";
+  if (!file_exists(path, {path.string()}, ErrorCategory::Io)) return std::nullopt;
+  std::string differs;
+  std::optional<mesh::MeshFile> m;
+  try {
+    m = mesh::read_mesh_file(path);
+    differs = m->provenance.contains("stage_key") ? mesh_differences(*m, c)
+                                                  : "it records no mesh settings (it was written by an earlier VST)";
+  } catch (const Error& e) { differs = "it cannot be read (" + e.message() + ")"; }
+  if (differs.empty()) {
+    spdlog::info("resume: {} was made from the case's mesh settings: reused", path.string());
+    return m;
+  }
+  if (!o.overwrite && !c.output.overwrite)
+    throw Error(ErrorCategory::Io,
+                "mesh.h5 was made from other settings (" + differs +
+                    "): nothing of this folder is reused; pass --overwrite to mesh again (frames of solution.h5 "
+                    "are then reused only if the new mesh is the same)",
+                {path.string()});
+  spdlog::warn("resume: {} was made from other settings ({}): meshing again (--overwrite)", path.string(), differs);
+  return std::nullopt;
+}
+
+}  // namespace
+
+// --resume: mesh.h5 and the frames of solution.h5 are reused where they match the case, the
+// missing frames solved, and the projection made again from the complete solution (it replaces
+// the earlier run's images and metrics.json: they are derived, and may be half-done).
 int cmd_run(const Options& o) {
   Case c = load_checked_case(o);
   add_views(o, c, {});  // rendered beside the case's cameras
   const fs::path out = output_dir(o, c);
-  // Refuse up front, before any stage runs, if a result would be replaced without --overwrite.
-  check_overwrite(o, c, out / "mesh.h5");
   // The Monte Carlo reference has no object-space stage: `vst project` renders it.
   const bool solve =
       c.solver.method != SolverMethod::None && c.solver.method != SolverMethod::MonteCarlo && o.until != "mesh";
-  if (solve) check_overwrite(o, c, out / "solution.h5");
-  if (o.until != "mesh" && o.until != "solve") check_overwrite(o, c, out / "metrics.json");
+  // Refuse up front, before any stage runs, if a result would be replaced without --overwrite.
+  if (!o.resume) {
+    check_overwrite(o, c, out / "mesh.h5");
+    if (solve) check_overwrite(o, c, out / "solution.h5");
+    if (o.until != "mesh" && o.until != "solve") check_overwrite(o, c, out / "metrics.json");
+  }
   ConsoleProgress progress(o.quiet);
-  mesh::run_mesh_stage(c, out, &progress);
+  std::optional<mesh::MeshFile> reused = o.resume ? resumable_mesh(o, c, out) : std::nullopt;
+  if (!reused) mesh::run_mesh_stage(c, out, &progress);
   if (o.until == "mesh") {
     spdlog::info("stopped after the mesh stage (--until mesh)");
     return 0;
   }
-  const mesh::MeshFile m = mesh::read_mesh_file(out / "mesh.h5");
+  const mesh::MeshFile m = reused ? std::move(*reused) : mesh::read_mesh_file(out / "mesh.h5");
   solver::SolutionFile s;
   if (solve) {
-    const auto report = solver::run_solver_stage(c, m, out, &progress, &s);
-    for (const auto& n : report.notes) spdlog::info("left out: {}", n);
-    spdlog::info("solver stage: {:.2f} s", report.seconds);
+    const auto report = solver::run_solver_stage(c, m, out, &progress, solve_request(o, c), &s);
+    log_solve(report);
     check_converged(o, report, out);  // before projection: no images of an unconverged field unless asked
   }
   if (o.until == "solve") {

@@ -18,8 +18,9 @@ struct Options {
   std::vector<std::string> overrides;
   bool overwrite = false, quiet = false;
   bool allow_unconverged = false;  // solve, run: accept (exit 0, go on to projection) an unconverged solve
+  bool resume = false;             // solve, run: reuse what an earlier (killed) run finished (solve_stage.h)
   std::string camera, until;
-  double frame = -1;
+  double frame = -1;  // project, solve: --frame T (< 0: every frame)
   ViewOptions view;                                  // project, run: --view, --view-name, --fov, --resolution (app/views.h)
   std::vector<std::string> names;                    // validate: comparisons to run
   bool report = false, slow = false, stiff = false;  // validate: --report, --slow, --stiff

@@ -44,11 +44,15 @@ int main(int argc, char** argv) {
   add_case(solve);
   solve->add_flag("--allow-unconverged", opt.allow_unconverged,
                   "Exit 0 although a frame stopped short of [solver] tolerance or energy balance");
+  solve->add_option("--frame", opt.frame,
+                    "Solve only the medium frame nearest this time (s) and add it to out/solution.h5 (which must "
+                    "hold frames of the same settings, or pass --overwrite)")
+      ->check(CLI::NonNegativeNumber);
   auto* project = cli.add_subcommand("project", "Projection stage: images, illuminance grids, sign verdicts");
   add_case(project);
   project->add_option("--camera", opt.camera,
                       "Only this camera; merged into the folder's metrics.json and signs.csv (no --overwrite needed)");
-  project->add_option("--frame", opt.frame, "Only this frame time (s)");
+  project->add_option("--frame", opt.frame, "Only the medium frame nearest this time (s)");
   auto* run = cli.add_subcommand("run", "All stages in order: mesh, solve, project");
   add_case(run);
   // --view: project renders only the views (and --camera), merged into the folder's results;
@@ -71,6 +75,10 @@ int main(int argc, char** argv) {
   run->add_option("--until", opt.until, "Stop after this stage")->check(CLI::IsMember({"mesh", "solve", "project"}));
   run->add_flag("--allow-unconverged", opt.allow_unconverged,
                 "Project (and exit 0) although a frame stopped short of [solver] tolerance or energy balance");
+  for (auto* sub : {solve, run})
+    sub->add_flag("--resume", opt.resume,
+                  "Continue a killed run: reuse mesh.h5 (run) and every frame of solution.h5 made with the same "
+                  "settings, solve only the missing frames");
   auto* validate = cli.add_subcommand("validate", "Run the validation manifest: error against run time per comparison");
   validate->add_option("names", opt.names, "Only these comparisons (default: all)");
   validate->add_option("--manifest", opt.manifest, "Manifest file (default: the source tree's validation/manifest.toml)");

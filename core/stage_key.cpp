@@ -1,5 +1,6 @@
 #include "core/stage_key.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cstdint>
 #include <cstdio>
@@ -85,12 +86,32 @@ std::map<std::string, std::string> stated_keys(const toml::table& root) {
 
 }  // namespace detail
 
+namespace {
+
+std::vector<std::string> components(const std::string& key) {
+  std::vector<std::string> out;
+  std::istringstream in(key);
+  for (std::string part; std::getline(in, part, '.');) out.push_back(part);
+  return out;
+}
+
+// `key` is `pattern` or lies under it; "*" in the pattern stands for any one component.
+bool under(const std::vector<std::string>& key, const std::vector<std::string>& pattern) {
+  if (pattern.size() > key.size()) return false;
+  for (std::size_t i = 0; i < pattern.size(); ++i)
+    if (pattern[i] != "*" && pattern[i] != key[i]) return false;
+  return true;
+}
+
+}  // namespace
+
 StageKey stated_keys(const Case& c, const std::vector<std::string>& left_out) {
+  std::vector<std::vector<std::string>> patterns;
+  for (const std::string& l : left_out) patterns.push_back(components(l));
   StageKey out;
   for (const auto& [k, v] : c.stated) {
-    bool drop = false;
-    for (const std::string& l : left_out) drop = drop || k == l || (k.size() > l.size() && k.starts_with(l + "."));
-    if (!drop) out[k] = v;
+    const std::vector<std::string> key = components(k);
+    if (std::none_of(patterns.begin(), patterns.end(), [&](const auto& p) { return under(key, p); })) out[k] = v;
   }
   return out;
 }

@@ -22,7 +22,7 @@ struct Case;
 using StageKey = std::map<std::string, std::string>;
 
 // Case::stated less every key at or under one of `left_out` ("camera" drops camera.0.fov,
-// "medium.frames" drops that key alone).
+// "medium.frames" drops that key alone; "*" is any one component: "material.*.reflectance").
 StageKey stated_keys(const Case& c, const std::vector<std::string>& left_out);
 
 // One "key = value" line per entry, in key order; parse_stage_key reads it back (a line

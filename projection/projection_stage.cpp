@@ -56,11 +56,25 @@ std::vector<FrameRef> select_frames(const mesh::MeshFile& file, const std::optio
   if (file.medium_times.empty()) frames.push_back({0, 0.0});
   for (std::size_t i = 0; i < file.medium_times.size(); ++i) frames.push_back({i, file.medium_times[i]});
   if (!filter) return frames;
-  if (!std::isfinite(*filter)) throw Error(ErrorCategory::Usage, "--frame needs a finite time in s");
-  auto best = std::min_element(frames.begin(), frames.end(), [&](const FrameRef& a, const FrameRef& b) {
-    return std::abs(a.time - *filter) < std::abs(b.time - *filter);
-  });
-  return {*best};
+  return {frames[mesh::medium_frame_at(file, *filter)]};
+}
+
+// A solution holding some frames only (`vst solve --frame`, a killed solve) must not lend a
+// frame's light to another: each frame projected needs the solution of its own time.
+void check_solution_frames(const solver::Solution& s, const std::vector<FrameRef>& frames) {
+  auto seconds = [](double t) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", t);
+    return std::string(buf);
+  };
+  std::string held;
+  for (const auto& f : s.frames) held += (held.empty() ? "" : ", ") + seconds(f.time);
+  for (const FrameRef& f : frames)
+    if (std::none_of(s.frames.begin(), s.frames.end(), [&](const solver::FrameSolution& x) { return x.time == f.time; }))
+      throw Error(ErrorCategory::InputFile, "the solution holds no frame t = " + seconds(f.time) + " s (it holds t = " +
+                                                held +
+                                                " s): solve it ('vst solve --resume' solves the missing frames) or "
+                                                "project a frame it holds with --frame");
 }
 
 // Step 1: what the user asked for. Everything the user can get wrong is checked here, before
@@ -88,7 +102,10 @@ Request check_request(const Case& c, const mesh::MeshFile& file, const solver::S
   if (r.sensors)
     for (const Sensor& s : c.sensors) sensor_points(s);
   r.frames = select_frames(file, frame_filter);
-  if (solution && !solution->empty()) solution->validate();
+  if (solution && !solution->empty()) {
+    solution->validate();
+    check_solution_frames(*solution, r.frames);
+  }
   r.solution = c.solver.method == SolverMethod::MonteCarlo ? std::string("montecarlo")
       : solution && !solution->empty()                     ? solution->method()
                                                            : std::string("none");

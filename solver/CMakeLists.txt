@@ -33,10 +33,12 @@ foreach(method zone dom montecarlo)
   endif()
 endforeach()
 
-# The solver stage: case + mesh.h5 -> per frame problem (vst_solver_frame: frame problem and
-# solution file, no solver) -> chosen solver -> solution.h5 (vst_solver_stage).
+# The solver stage: case + mesh.h5 -> per frame problem (vst_solver_frame: frame problem,
+# solution file, its key and what an earlier file lends; no solver) -> chosen solver ->
+# solution.h5 (vst_solver_stage).
 add_library(vst_solver_frame STATIC ${CMAKE_CURRENT_SOURCE_DIR}/stage/frame_problem.cpp
-            ${CMAKE_CURRENT_SOURCE_DIR}/stage/solution_file.cpp)
+            ${CMAKE_CURRENT_SOURCE_DIR}/stage/solution_file.cpp ${CMAKE_CURRENT_SOURCE_DIR}/stage/solve_key.cpp
+            ${CMAKE_CURRENT_SOURCE_DIR}/stage/earlier_solution.cpp)
 target_link_libraries(vst_solver_frame PUBLIC vst_solver_transport vst_mesh_io PRIVATE vst_warnings hdf5::hdf5)
 add_library(vst_solver_stage STATIC ${CMAKE_CURRENT_SOURCE_DIR}/stage/solve_stage.cpp)
 target_link_libraries(vst_solver_stage PUBLIC vst_solver_frame PRIVATE ${VST_SOLVER_METHODS} vst_warnings spdlog::spdlog fmt::fmt)

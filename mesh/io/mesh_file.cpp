@@ -2,6 +2,7 @@
 // docs/file-formats.md ("mesh.h5"); keep the two in step.
 #include "mesh/io/mesh_file.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <optional>
@@ -207,6 +208,33 @@ void write_mesh_file(const fs::path& folder, const MeshFile& m, int compression)
     if (xdmf_placed) fs::remove(xdmf_path, ec);
     throw;
   }
+}
+
+std::size_t medium_frame_at(const MeshFile& m, double time) {
+  const std::vector<double> times = m.medium_times.empty() ? std::vector<double>{0.0} : m.medium_times;
+  const SourceLocation where{"command line", 0, 0, "--frame"};
+  if (!std::isfinite(time)) throw Error(ErrorCategory::Usage, "--frame needs a finite time in s", where);
+  std::size_t best = 0;
+  for (std::size_t f = 1; f < times.size(); ++f)
+    if (std::abs(times[f] - time) < std::abs(times[best] - time)) best = f;
+  const std::size_t n = times.size();
+  // Half a spacing beyond the ends: the span the end frames would have if they were inner ones.
+  const double below = n > 1 ? 0.5 * (times[1] - times[0]) : 0.0;
+  const double above = n > 1 ? 0.5 * (times[n - 1] - times[n - 2]) : 0.0;
+  const double slack = 1e-9 * std::max(1.0, std::abs(time));  // a time typed as printed
+  if (time < times.front() - below - slack || time > times.back() + above + slack) {
+    char buf[200];
+    if (n == 1)
+      std::snprintf(buf, sizeof buf, "no medium frame at t = %g s: the medium has one frame, at t = %g s", time,
+                    times[0]);
+    else
+      std::snprintf(buf, sizeof buf,
+                    "no medium frame near t = %g s: the medium has %zu frames, t = %g .. %g s (a time selects the "
+                    "nearest frame within half a frame spacing)",
+                    time, n, times.front(), times.back());
+    throw Error(ErrorCategory::Usage, buf, where);
+  }
+  return best;
 }
 
 MeshFile read_mesh_file(const fs::path& h5_path) {

@@ -36,6 +36,12 @@ struct MeshFile {
 void write_mesh_file(const std::filesystem::path& folder, const MeshFile& m,
                      int compression = OutputSettings{}.compression);
 
+// The medium frame a time asks for (`vst solve --frame T`, `vst project --frame T`): the one
+// nearest `time`, which must lie within half a frame spacing of the first and last frames
+// (with one frame: be its time). vst::Error(Usage) otherwise, naming the frames there are. A
+// file without medium frames has one frame, at t = 0.
+std::size_t medium_frame_at(const MeshFile& m, double time);
+
 // Reads mesh.h5; throws vst::Error(InputFile) naming the file and dataset on any problem.
 MeshFile read_mesh_file(const std::filesystem::path& h5_path);
 

@@ -27,23 +27,6 @@ using Clock = std::chrono::steady_clock;
 
 static double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-std::string file_hash(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) throw Error(ErrorCategory::InputFile, "cannot read", {p.string()});
-  std::uint64_t h = 1469598103934665603ull;  // FNV-1a offset basis
-  char buf[1 << 16];
-  while (in) {
-    in.read(buf, sizeof buf);
-    for (std::streamsize i = 0; i < in.gcount(); ++i) {
-      h ^= std::uint8_t(buf[i]);
-      h *= 1099511628211ull;  // FNV prime
-    }
-  }
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
-  return hex;
-}
-
 namespace {
 
 // Nominal extinction (1/m) of a medium value, for refinement only: the solver's optics decide
@@ -270,6 +253,7 @@ MeshFile build_mesh(const Case& c, ProgressSink* progress) {
            << " max_tau_jump=" << ms.max_tau_jump << " min_edge=" << ms.min_edge
            << " mass_extinction=" << ms.mass_extinction;
   out.provenance["mesh_settings"] = settings.str();
+  out.provenance["stage_key"] = to_text(mesh_key(c));
   std::string lo;
   for (const auto& s : left_out) lo += (lo.empty() ? "" : "; ") + s;
   out.provenance["left_out"] = lo;
@@ -285,6 +269,24 @@ MeshFile build_mesh(const Case& c, ProgressSink* progress) {
   spdlog::info("mesh: {:.2f} s (boundary {:.2f} s, TetGen + patches {:.2f} s, medium {:.2f} s)", st.seconds_total,
                st.seconds_geometry, st.seconds_tetgen, st.seconds_medium);
   return out;
+}
+
+StageKey mesh_key(const Case& c) {
+  StageKey key = stated_keys(c, {"title", "camera", "camera_path", "sensor", "light", "solver", "output", "projection",
+                                 // the optics of soot and walls (the solver's; the mesh keeps names)
+                                 "medium.albedo", "medium.asymmetry", "medium.temperature", "medium.optics",
+                                 "material.*.reflectance", "material.*.luminance", "material.*.color",
+                                 "material.*.texture", "material.*.emissivity", "material.*.temperature",
+                                 "material.*.open_luminance"});
+  std::vector<fs::path> files;
+  for (const auto& g : c.geometry) files.push_back(g.file);
+  if (!c.medium.file.empty()) files.push_back(c.medium.file);
+  if (!c.fds.smv.empty()) files.push_back(c.fds.smv);
+  for (const fs::path& f : files) {
+    const fs::path rel = f.lexically_relative(c.folder);
+    key["file:" + (rel.empty() ? f : rel).generic_string()] = file_hash(f);
+  }
+  return key;
 }
 
 fs::path run_mesh_stage(const Case& c, const fs::path& out_dir, ProgressSink* progress) {

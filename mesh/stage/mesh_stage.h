@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/case.h"
+#include "core/stage_key.h"
 #include "mesh/io/mesh_file.h"
 #include "core/progress.h"
 
@@ -22,7 +23,14 @@ MeshFile build_mesh(const Case& c, ProgressSink* progress = nullptr);
 // Runs build_mesh and writes mesh.h5 + mesh.xdmf into `out_dir`. Returns the written path.
 std::filesystem::path run_mesh_stage(const Case& c, const std::filesystem::path& out_dir, ProgressSink* progress = nullptr);
 
-// FNV-1a 64-bit hash of a file's bytes, as 16 hex digits (provenance of inputs).
-std::string file_hash(const std::filesystem::path& p);
+// What mesh.h5 is made from (core/stage_key.h; stored in /provenance, attribute stage_key):
+// the case's keys but those the mesh stage never reads (title, camera, camera_path, sensor,
+// light, solver, output, projection, and the optics of soot and materials: albedo, asymmetry,
+// reflectance, luminance, ...), and "file:PATH" = file_hash of each geometry, medium and FDS
+// .smv file (PATH as the case names it, relative to its folder).
+// `vst run --resume` reuses a mesh.h5 whose key equals the case's.
+StageKey mesh_key(const Case& c);
+
+using vst::file_hash;  // core/stage_key.h
 
 }  // namespace vst::mesh

@@ -104,6 +104,7 @@ void write_h5(const std::string& tmp, const std::string& display, const Solution
     write_view(w, g, sol, f, m.mesh, s.band_names);
     if (fi < s.reports.size()) {
       const FrameReport& r = s.reports[fi];
+      if (!r.medium_hash.empty()) w.write_string_attribute(g, "medium_hash", r.medium_hash);
       w.write_integer_attribute(g, "iterations", r.iterations);
       w.write_real_attribute(g, "residual", r.residual);
       w.write_integer_attribute(g, "converged", r.converged ? 1 : 0);
@@ -183,6 +184,22 @@ std::string xdmf_text(const SolutionFile& s, const mesh::MeshFile& m) {
   return x.str();
 }
 
+// The report fields beyond the convergence figures: absent in files of earlier builds.
+void read_report_rest(const mesh::h5::Reader& r, const std::string& g, std::size_t nb, FrameReport& rep) {
+  if (r.has_attribute(g, "medium_hash")) rep.medium_hash = r.read_string_attribute(g, "medium_hash");
+  for (const auto& [name, v] : {std::pair{"direct_rel_error", &rep.direct_rel_error},
+                                std::pair{"seconds_direct", &rep.seconds_direct}, std::pair{"seconds_solve", &rep.seconds_solve}})
+    if (r.has_attribute(g, name)) *v = r.read_real_attribute(g, name);
+  // In name order (HDF5's attribute index), not the solver's: metrics are looked up by name.
+  for (const std::string& a : r.attribute_names(g))
+    if (a.starts_with("metric:")) rep.metrics.emplace_back(a.substr(7), r.read_real_attribute(g, a));
+  for (const auto& [name, v] : {std::pair{"source", &rep.source}, std::pair{"absorbed_walls", &rep.absorbed_walls},
+                                std::pair{"absorbed_gas", &rep.absorbed_gas}, std::pair{"escaped", &rep.escaped}})
+    if (r.has_link(g + "/balance/" + name)) *v = r.read_reals(g + "/balance/" + name, {static_cast<long long>(nb)});
+  if (r.has_link(g + "/left_out")) rep.left_out = r.read_strings(g + "/left_out");
+  if (r.has_link(g + "/unconverged")) rep.unconverged = r.read_strings(g + "/unconverged");
+}
+
 }  // namespace
 
 std::string mesh_fingerprint(const mesh::TetMesh& m) {
@@ -196,11 +213,14 @@ std::string mesh_fingerprint(const mesh::TetMesh& m) {
   return buf;
 }
 
-void round_to_stored_precision(Solution& s) {
+void round_to_stored_precision(FrameSolution& f) {
   static_assert(kTetStorage == mesh::h5::RealStorage::Float32, "round what is stored as float32");
-  for (FrameSolution& f : s.frames)
-    for (std::vector<double>* v : {&f.tet_source, &f.tet_fluence, &f.tet_flux})
-      for (double& x : *v) x = mesh::h5::float32_rounded(x);
+  for (std::vector<double>* v : {&f.tet_source, &f.tet_fluence, &f.tet_flux})
+    for (double& x : *v) x = mesh::h5::float32_rounded(x);
+}
+
+void round_to_stored_precision(Solution& s) {
+  for (FrameSolution& f : s.frames) round_to_stored_precision(f);
 }
 
 void write_solution_file(const fs::path& folder, const SolutionFile& s, const mesh::MeshFile& m, int compression) {
@@ -257,8 +277,7 @@ SolutionFile read_solution_file(const fs::path& h5_path) {
       if (r.has_attribute(g, "converged")) rep.converged = r.read_integer_attribute(g, "converged") != 0;
       if (r.has_attribute(g, "energy_rel_error")) rep.energy_rel_error = r.read_real_attribute(g, "energy_rel_error");
       if (r.has_attribute(g, "balance_limit")) rep.balance_limit = r.read_real_attribute(g, "balance_limit");
-      if (r.has_link(g + "/left_out")) rep.left_out = r.read_strings(g + "/left_out");
-      if (r.has_link(g + "/unconverged")) rep.unconverged = r.read_strings(g + "/unconverged");
+      read_report_rest(r, g, std::size_t(nb), rep);
       s.reports.push_back(std::move(rep));
     }
     try {

@@ -17,12 +17,15 @@
 // | /frame_NNNN/tet_flux           | M x B x 3 f32         | lx       | total q                              |
 // | /frame_NNNN/view/*             | per band M, M x 3, F  |          | the same per band, boundary values   |
 // |                                | f32                   |          | per face: for ParaView only          |
-// | /frame_NNNN attrs              | iterations, residual, converged, energy_rel_error, balance_limit, seconds ... |
+// | /frame_NNNN attrs              | time, medium_hash, iterations, residual, converged, energy_rel_error,         |
+// |                                | balance_limit, direct_rel_error, seconds_direct, seconds_solve, metric:NAME   |
 // | /frame_NNNN/unconverged        | strings               |          | why it did not converge (per band)   |
 // | /frame_NNNN/balance/*          | B f64 each            | lm (W)   | source, absorbed_walls, absorbed_gas,|
 // |                                |                       |          | escaped (collided field)             |
 // | /frame_NNNN/left_out           | strings               |          | what the scene did not need          |
-// | /provenance attrs              | strings               |          | case hash, settings, versions        |
+// | /provenance attrs              | strings               |          | case, method, tolerance, seed, and   |
+// |                                |                       |          | stage_key: what it was solved from   |
+// |                                |                       |          | (solve_key.h)                        |
 //
 // Precision (docs/file-formats.md, "Size"): what scales with the tet count is stored as f32,
 // the rest keeps every bit.
@@ -66,6 +69,7 @@ struct FrameReport {
   std::vector<double> source, absorbed_walls, absorbed_gas, escaped;  // per band
   std::vector<std::string> left_out;
   std::vector<std::pair<std::string, double>> metrics;
+  std::string medium_hash;  // of the medium frame solved (solve_key.h): a reused frame must match mesh.h5's
 };
 
 struct SolutionFile {
@@ -82,6 +86,7 @@ std::string mesh_fingerprint(const mesh::TetMesh& m);
 // Rounds the fields stored as f32 (the table above) to the values the file gives back, so that
 // a solution kept in memory (`vst run`) projects exactly as the one `vst project` reads.
 void round_to_stored_precision(Solution& s);
+void round_to_stored_precision(FrameSolution& f);
 
 // Writes solution.h5 and solution.xdmf into `folder` atomically (temporary names, renamed when
 // complete). Refuses inconsistent data (Solution::validate) before writing anything.
@@ -89,7 +94,9 @@ void round_to_stored_precision(Solution& s);
 void write_solution_file(const std::filesystem::path& folder, const SolutionFile& s, const mesh::MeshFile& mesh,
                          int compression = OutputSettings{}.compression);
 
-// Reads solution.h5; vst::Error(InputFile) naming the file and dataset on any problem.
+// Reads solution.h5; vst::Error(InputFile) naming the file and dataset on any problem. Every
+// field written is read back (reports included), so rewriting a file read keeps it as it was:
+// what adding a frame to it does (solve_stage.h).
 SolutionFile read_solution_file(const std::filesystem::path& h5_path);
 
 }  // namespace vst::solver

@@ -8,7 +8,9 @@
 #include <spdlog/spdlog.h>
 
 #include "core/error.h"
+#include "solver/stage/earlier_solution.h"
 #include "solver/stage/frame_problem.h"
+#include "solver/stage/solve_key.h"
 #if VST_HAVE_ZONE
 #include "solver/zone/zone_solver.h"
 #endif
@@ -131,7 +133,9 @@ bool method_available(SolverMethod method) {
   return method == SolverMethod::None;
 }
 
-SolutionFile solve_frames(const Case& c, const mesh::MeshFile& file, ProgressSink* progress, double frame_time) {
+namespace {
+
+void check_method(const Case& c) {
   if (c.solver.method != SolverMethod::MonteCarlo && !method_available(c.solver.method))
     throw Error(ErrorCategory::NotImplemented,
                 std::string("solver method '") + to_string(c.solver.method) + "' is not available in this VST build",
@@ -146,90 +150,180 @@ SolutionFile solve_frames(const Case& c, const mesh::MeshFile& file, ProgressSin
                 "[solver] method = \"montecarlo\" stores no solution: `vst project` renders the "
                 "path-traced reference images",
                 c.solver.where);
-  std::vector<std::size_t> frames;
-  const std::size_t nf = std::max<std::size_t>(1, file.medium_times.size());
-  for (std::size_t f = 0; f < nf; ++f) frames.push_back(f);
-  if (frame_time >= 0 && !file.medium_times.empty()) {
-    std::size_t best = 0;
-    for (std::size_t f = 1; f < file.medium_times.size(); ++f)
-      if (std::abs(file.medium_times[f] - frame_time) < std::abs(file.medium_times[best] - frame_time)) best = f;
-    frames = {best};
-  }
+}
 
-  SolutionFile out;
-  std::vector<double> times;
-  std::vector<FrameSolution> solved;
-  int sh_order = 0;
-  for (std::size_t f : frames) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const FrameProblem fp(c, file, f);
-    const auto t1 = std::chrono::steady_clock::now();
-    transport::TransportResult r = solve_collided(c, fp.problem, progress);
-    FrameReport rep;
-    rep.seconds_solve = seconds_since(t1);
-    rep.seconds_direct = std::chrono::duration<double>(t1 - t0).count();
-    rep.iterations = r.iterations;
-    rep.residual = r.residual;
-    rep.unconverged = convergence_shortfalls(r, fp.bands);
-    rep.converged = rep.unconverged.empty();
-    rep.energy_rel_error = r.balance.rel_error;
-    rep.balance_limit = r.balance_limit;
-    rep.source = r.balance.source;
-    rep.absorbed_walls = r.balance.absorbed_walls;
-    rep.absorbed_gas = r.balance.absorbed_gas;
-    rep.escaped = r.balance.escaped;
-    rep.left_out = r.left_out;
-    rep.metrics = r.metrics;
-    r.frame.time = fp.problem.time;
-    rep.direct_rel_error = add_direct(fp, r.frame);
-    check_frame(r.frame, fp.problem.num_bands, (r.sh_order + 1) * (r.sh_order + 1), fp.problem.time);
-    spdlog::info(
-        "solve {} frame t = {:g} s: {} iterations, residual {:.2e}{}, energy balance {:.2e} (collided), "
-        "{:.2e} (direct); direct {:.2f} s, solve {:.2f} s",
-        to_string(c.solver.method), fp.problem.time, r.iterations, r.residual, rep.converged ? "" : " NOT CONVERGED",
-        rep.energy_rel_error, rep.direct_rel_error, rep.seconds_direct, rep.seconds_solve);
-    for (const std::string& s : rep.unconverged)
-      spdlog::warn("solve {} frame {} (t = {:g} s) did not converge: {}", to_string(c.solver.method), f, fp.problem.time, s);
-    if (out.band_names.empty())
-      for (int b = 0; b < fp.bands.size(); ++b) out.band_names.push_back(fp.bands[b].name);
-    sh_order = r.sh_order;
-    times.push_back(r.frame.time);
-    solved.push_back(std::move(r.frame));
-    out.reports.push_back(std::move(rep));
-  }
-  out.solution = Solution(int(out.band_names.size()), file.mesh.patches.size(), file.mesh.num_tets(), sh_order, times,
-                          to_string(c.solver.method));
-  for (std::size_t i = 0; i < solved.size(); ++i) out.solution.frames[i] = std::move(solved[i]);
-  out.solution.validate();
+struct SolvedFrame {
+  FrameSolution frame;
+  FrameReport report;
+  Solution shape;  // bands, sizes, SH order and method, without frames
+  std::vector<std::string> band_names;
+};
+
+// One medium frame, start to finish: direct light, collided field, direct parts added, checked.
+// Depends on nothing but the case, the mesh and this frame's medium (what solve_key.h keys).
+SolvedFrame solve_frame(const Case& c, const mesh::MeshFile& file, std::size_t f, ProgressSink* progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const FrameProblem fp(c, file, f);
+  const auto t1 = std::chrono::steady_clock::now();
+  transport::TransportResult r = solve_collided(c, fp.problem, progress);
+  FrameReport rep;
+  rep.seconds_solve = seconds_since(t1);
+  rep.seconds_direct = std::chrono::duration<double>(t1 - t0).count();
+  rep.iterations = r.iterations;
+  rep.residual = r.residual;
+  rep.unconverged = convergence_shortfalls(r, fp.bands);
+  rep.converged = rep.unconverged.empty();
+  rep.energy_rel_error = r.balance.rel_error;
+  rep.balance_limit = r.balance_limit;
+  rep.source = r.balance.source;
+  rep.absorbed_walls = r.balance.absorbed_walls;
+  rep.absorbed_gas = r.balance.absorbed_gas;
+  rep.escaped = r.balance.escaped;
+  rep.left_out = r.left_out;
+  rep.metrics = r.metrics;
+  rep.medium_hash = medium_hash(file, f);
+  r.frame.time = fp.problem.time;
+  rep.direct_rel_error = add_direct(fp, r.frame);
+  check_frame(r.frame, fp.problem.num_bands, (r.sh_order + 1) * (r.sh_order + 1), fp.problem.time);
+  spdlog::info(
+      "solve {} frame t = {:g} s: {} iterations, residual {:.2e}{}, energy balance {:.2e} (collided), "
+      "{:.2e} (direct); direct {:.2f} s, solve {:.2f} s",
+      to_string(c.solver.method), fp.problem.time, r.iterations, r.residual, rep.converged ? "" : " NOT CONVERGED",
+      rep.energy_rel_error, rep.direct_rel_error, rep.seconds_direct, rep.seconds_solve);
+  for (const std::string& u : rep.unconverged)
+    spdlog::warn("solve {} frame {} (t = {:g} s) did not converge: {}", to_string(c.solver.method), f, fp.problem.time, u);
+  SolvedFrame out;
+  for (int b = 0; b < fp.bands.size(); ++b) out.band_names.push_back(fp.bands[b].name);
+  out.shape = Solution(int(out.band_names.size()), file.mesh.patches.size(), file.mesh.num_tets(), r.sh_order, {},
+                       to_string(c.solver.method));
+  out.frame = std::move(r.frame);
+  out.report = std::move(rep);
+  return out;
+}
+
+double frame_time(const mesh::MeshFile& file, std::size_t f) {
+  return f < file.medium_times.size() ? file.medium_times[f] : 0.0;
+}
+
+void set_provenance(const Case& c, const mesh::MeshFile& file, SolutionFile& out) {
   out.mesh_fingerprint = mesh_fingerprint(file.mesh);
   out.provenance["case"] = c.file.string();
   out.provenance["method"] = to_string(c.solver.method);
   out.provenance["tolerance"] = std::to_string(c.solver.tolerance);
   out.provenance["max_iterations"] = std::to_string(c.solver.max_iterations);
   out.provenance["seed"] = std::to_string(c.solver.seed);
+  out.provenance["stage_key"] = to_text(solve_key(c, file));
+}
+
+}  // namespace
+
+SolutionFile solve_frames(const Case& c, const mesh::MeshFile& file, ProgressSink* progress, double frame_time) {
+  check_method(c);
+  std::vector<std::size_t> frames;
+  const std::size_t nf = std::max<std::size_t>(1, file.medium_times.size());
+  for (std::size_t f = 0; f < nf; ++f) frames.push_back(f);
+  if (frame_time >= 0) frames = {mesh::medium_frame_at(file, frame_time)};
+  SolutionFile out;
+  for (std::size_t f : frames) {
+    SolvedFrame s = solve_frame(c, file, f, progress);
+    put_frame(out, std::move(s.frame), std::move(s.report), s.shape, s.band_names);
+  }
+  out.solution.validate();
+  set_provenance(c, file, out);
   return out;
 }
 
+namespace {
+
+// The earlier solution.h5 this request may extend (table of solve_stage.h); empty if none.
+SolutionFile earlier_frames(const Case& c, const mesh::MeshFile& file, const fs::path& h5, const SolveRequest& request) {
+  if (!request.frame && !request.resume) return {};
+  EarlierSolution e = read_earlier_solution(h5, solve_key(c, file), file);
+  if (!e.exists) return {};
+  if (!e.mismatch.empty()) {
+    if (!request.overwrite)
+      throw Error(ErrorCategory::Io,
+                  h5.string() + " " + e.mismatch +
+                      ": its frames are not mixed with this case's; pass --overwrite to replace it (the file is "
+                      "left as it is)",
+                  {h5.string()});
+    spdlog::warn("{} {}: its frames are not reused; starting a new file (--overwrite)", h5.string(), e.mismatch);
+    return {};
+  }
+  if (!e.unknown.empty())
+    spdlog::info("{} also holds t = {} s, which mesh.h5's medium lacks: kept as they are", h5.string(),
+                 times_text(e.unknown));
+  return std::move(e.file);
+}
+
+bool holds(const SolutionFile& s, double t) {
+  return std::any_of(s.solution.frames.begin(), s.solution.frames.end(), [&](const FrameSolution& f) { return f.time == t; });
+}
+
+}  // namespace
+
 SolveReport run_solver_stage(const Case& c, const mesh::MeshFile& file, const fs::path& out_dir, ProgressSink* progress,
-                             SolutionFile* result) {
+                             const SolveRequest& request, SolutionFile* result) {
   const auto t0 = std::chrono::steady_clock::now();
-  SolutionFile s = solve_frames(c, file, progress);
+  check_method(c);
+  const fs::path h5 = out_dir / "solution.h5";
+  std::vector<std::size_t> wanted;
+  if (request.frame) {
+    wanted = {mesh::medium_frame_at(file, *request.frame)};
+  } else {
+    for (std::size_t f = 0; f < std::max<std::size_t>(1, file.medium_times.size()); ++f) wanted.push_back(f);
+  }
+  SolutionFile s = earlier_frames(c, file, h5, request);
+  const std::size_t held = s.solution.frames.size();
   SolveReport report;
-  for (std::size_t i = 0; i < s.reports.size(); ++i) {
-    const FrameReport& r = s.reports[i];
-    for (const std::string& n : r.left_out)
-      if (std::find(report.notes.begin(), report.notes.end(), n) == report.notes.end()) report.notes.push_back(n);
-    for (const std::string& u : r.unconverged)
-      report.unconverged.push_back(fmt::format("frame {} (t = {:g} s), {}", i, s.solution.frames[i].time, u));
+  std::vector<std::size_t> todo;
+  for (std::size_t f : wanted) {
+    if (request.resume && holds(s, frame_time(file, f)))
+      report.reused.push_back(frame_time(file, f));
+    else
+      todo.push_back(f);
   }
-  // What `vst project` will read back, for `vst run` to project too (solution_file.h).
-  round_to_stored_precision(s.solution);
-  // Written either way, marked unconverged, so the user can inspect what stopped short.
-  {
-    ProgressStep step(progress, "writing " + (out_dir / "solution.h5").string());
-    write_solution_file(out_dir, s, file, c.output.compression);
+  if (request.resume && held == 0)
+    spdlog::info("resume: {} holds no frame of these settings; solving {} frame(s)", h5.string(), todo.size());
+  else if (request.resume)
+    spdlog::info("resume: {} of {} frame(s) already solved (t = {} s), solving {}", report.reused.size(), wanted.size(),
+                 times_text(report.reused), todo.size());
+  else if (request.frame && held > 0)
+    spdlog::info("{} holds {} frame(s) of these settings (t = {} s); {} t = {:g} s", h5.string(), held,
+                 times_text([&] {
+                   std::vector<double> t;
+                   for (const auto& f : s.solution.frames) t.push_back(f.time);
+                   return t;
+                 }()),
+                 holds(s, frame_time(file, wanted[0])) ? "solving again" : "adding", frame_time(file, wanted[0]));
+  set_provenance(c, file, s);
+  for (std::size_t f : todo) {
+    SolvedFrame solved = solve_frame(c, file, f, progress);
+    // What `vst project` will read back, for `vst run` to project too (solution_file.h).
+    round_to_stored_precision(solved.frame);
+    report.solved.push_back(solved.frame.time);
+    put_frame(s, std::move(solved.frame), std::move(solved.report), solved.shape, solved.band_names);
+    // Written after every frame, marked unconverged where it is, so that a kill loses only the
+    // frame in progress and the user can inspect what stopped short.
+    const auto tw = std::chrono::steady_clock::now();
+    {
+      ProgressStep step(progress, "writing " + h5.string());
+      write_solution_file(out_dir, s, file, c.output.compression);
+    }
+    const double sw = seconds_since(tw);
+    report.seconds_writing += sw;
+    spdlog::info("wrote {} ({} frame(s)) in {:.2f} s", h5.string(), s.solution.frames.size(), sw);
   }
-  report.files = {out_dir / "solution.h5", out_dir / "solution.xdmf"};
+  for (std::size_t f : wanted)
+    for (std::size_t i = 0; i < s.solution.frames.size(); ++i) {
+      if (s.solution.frames[i].time != frame_time(file, f)) continue;
+      const FrameReport& r = s.reports[i];
+      for (const std::string& n : r.left_out)
+        if (std::find(report.notes.begin(), report.notes.end(), n) == report.notes.end()) report.notes.push_back(n);
+      for (const std::string& u : r.unconverged)
+        report.unconverged.push_back(fmt::format("frame {} (t = {:g} s), {}", f, frame_time(file, f), u));
+    }
+  report.files = {h5, out_dir / "solution.xdmf"};
   report.seconds = seconds_since(t0);
   if (result) *result = std::move(s);
   return report;

@@ -1,6 +1,7 @@
 // A run killed with SIGKILL at any moment leaves every output either complete (the previous
 // result or the new one) or absent, never half-written; the next run clears the dead run's
-// temporaries. The kill times sweep the whole run (mesh, solve, project, all file writes).
+// temporaries. The kill times sweep the whole run (mesh, solve, project, all file writes). A
+// killed solve resumes to the uninterrupted solution (issue 19).
 #include <gtest/gtest.h>
 
 #include <OpenImageIO/imageio.h>
@@ -17,6 +18,8 @@
 
 #include "core/error.h"
 #include "mesh/io/mesh_file.h"
+#include "solver/stage/solution_file.h"
+#include "tests/app/frames_case.h"
 
 extern char** environ;
 
@@ -57,9 +60,12 @@ max = [2.9, 1.9, 0.0]
 resolution = [20, 10]
 )";
 
-pid_t spawn_vst(const fs::path& case_file) {
+pid_t spawn_vst(const fs::path& case_file, std::vector<std::string> command = {"run", "--overwrite"}) {
   const std::string bin = VST_BINARY, cfile = case_file.string();
-  std::vector<std::string> args = {bin, "run", "--overwrite", "-q", "--log-level", "error", cfile};
+  std::vector<std::string> args = {bin};
+  args.insert(args.end(), command.begin(), command.end());
+  for (const char* a : {"-q", "--log-level", "error"}) args.push_back(a);
+  args.push_back(cfile);
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -135,6 +141,64 @@ TEST(Kill, SigkillLeavesCompleteOutputsOrNone) {
       temporaries.push_back(e.path().string());  // an atomic write's temporary, or a stage's staging folder
   EXPECT_TRUE(temporaries.empty()) << temporaries.size() << " left, e.g. " << (temporaries.empty() ? "" : temporaries[0]);
   std::printf("full run %.2f s, %d kills, every output complete or absent\n", full, killed);
+  fs::remove_all(d);
+}
+
+// A solve killed between frames keeps every frame it finished (solution.h5 is rewritten after
+// each), and `vst solve --resume` then gives the file an uninterrupted solve gives, bit for bit.
+// Each kill waits until the file holds k frames, then strikes while frame k + 1 is solved.
+TEST(Kill, KilledSolveResumesToTheUninterruptedSolution) {
+  const fs::path d = fs::temp_directory_path() / ("vst_kill_resume_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  const std::vector<double> times = {0, 10, 20};
+  const fs::path c = vst::testing::write_frames_case(d, times, 0.004);
+  int status = 0;
+  auto run = [&](std::vector<std::string> command) {
+    const pid_t pid = spawn_vst(c, std::move(command));
+    EXPECT_EQ(waitpid(pid, &status, 0), pid);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+  };
+  auto frames_in = [](const fs::path& h5) -> std::size_t {
+    if (!fs::exists(h5)) return 0;
+    try {
+      return vst::solver::read_solution_file(h5).solution.frames.size();
+    } catch (const vst::Error&) { return 0; }  // replaced while being read: looked at again
+  };
+  ASSERT_EQ(run({"mesh"}), 0);
+  fs::create_directories(d / "full");
+  fs::copy_file(d / "out" / "mesh.h5", d / "full" / "mesh.h5");
+  ASSERT_EQ(run({"solve", "-o", (d / "full").string()}), 0);
+  const auto reference = vst::solver::read_solution_file(d / "full" / "solution.h5");
+  ASSERT_EQ(reference.solution.frames.size(), times.size());
+  int partial = 0;  // kills that left some frames but not all
+  for (std::size_t k = 1; k < times.size(); ++k) {
+    const fs::path o = d / ("k" + std::to_string(k));
+    fs::create_directories(o);
+    fs::copy_file(d / "out" / "mesh.h5", o / "mesh.h5");
+    const pid_t pid = spawn_vst(c, {"solve", "-o", o.string()});
+    const auto t0 = std::chrono::steady_clock::now();
+    while (frames_in(o / "solution.h5") < k && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    ::kill(pid, SIGKILL);
+    waitpid(pid, &status, 0);
+    const std::size_t kept = frames_in(o / "solution.h5");
+    EXPECT_GE(kept, k);
+    partial += kept < times.size();
+    ASSERT_EQ(run({"solve", "--resume", "-o", o.string()}), 0) << "after a kill leaving " << kept << " frames";
+    const auto resumed = vst::solver::read_solution_file(o / "solution.h5");
+    ASSERT_EQ(resumed.solution.frames.size(), times.size());
+    for (std::size_t f = 0; f < times.size(); ++f) {
+      const auto &a = resumed.solution.frames[f], &b = reference.solution.frames[f];
+      EXPECT_EQ(a.time, b.time);
+      EXPECT_EQ(a.patch_radiance, b.patch_radiance) << "kill " << k << ", frame " << f;
+      EXPECT_EQ(a.tet_source, b.tet_source) << "kill " << k << ", frame " << f;
+      EXPECT_EQ(a.tet_fluence, b.tet_fluence) << "kill " << k << ", frame " << f;
+    }
+  }
+  EXPECT_GE(partial, 1);  // a kill did land before the last frame was written
+  std::printf("%d of %zu kills left a partial solution.h5; every resume equal to the uninterrupted solve\n", partial,
+              times.size() - 1);
   fs::remove_all(d);
 }
 

@@ -58,6 +58,10 @@ TEST(StageKey, LeftOutTablesDropOutWhole) {
   EXPECT_TRUE(k.contains("medium.albedo"));  // "medium.alb" names no key, and is no table of it
   EXPECT_TRUE(k.contains("light.0.intensity"));
   EXPECT_TRUE(k.contains("schema"));
+  // "*": any one component.
+  const StageKey m = stated_keys(c, {"light.*.intensity"});
+  EXPECT_FALSE(m.contains("light.0.intensity"));
+  EXPECT_TRUE(m.contains("light.0.position"));
 }
 
 TEST(StageKey, TextRoundTripAndDifferences) {

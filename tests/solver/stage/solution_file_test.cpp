@@ -1,4 +1,4 @@
-// solution.h5: per-patch fields, times and reports read back bit for bit, per-tet fields as
+// solution.h5: per-patch fields, times and reports (every field) read back bit for bit, per-tet fields as
 // their float32 rounding (exactly what round_to_stored_precision gives), files of earlier
 // builds (float64, unfiltered) still read, a smooth field is stored several times smaller than
 // its raw doubles; a solution of another mesh, an inconsistent solution and a damaged file are
@@ -127,6 +127,47 @@ TEST(SolutionFile, RoundTripKeepsPatchFieldsExactAndTetFieldsToFloat32) {
     EXPECT_EQ(std::to_string(H5Tget_size(type.get())), (*it)[1].str()) << (*it)[2];
   }
   EXPECT_EQ(items, 3u * 3 * 5);  // frames x bands x (G, q, source, E, L_indirect)
+}
+
+// Adding a frame to a file rewrites the frames read from it (solve_stage.h): every report field
+// must come back as written, or the rewrite would lose it.
+TEST(SolutionFile, EveryReportFieldReadsBack) {
+  const fs::path d = temp_dir("reports");
+  const mesh::MeshFile f = box_file();
+  SolutionFile s = random_solution(f, 0, 2);
+  for (std::size_t i = 0; i < 2; ++i) {
+    FrameReport& r = s.reports[i];
+    r.balance_limit = 1e-5;
+    r.direct_rel_error = 3e-9 * double(i + 1);
+    r.seconds_direct = 1.25;
+    r.seconds_solve = 0.5 + double(i);
+    r.metrics = {{"gas_zones", 12.0}, {"rays", 4000.0 + double(i)}};  // in name order, as they come back
+    r.medium_hash = "00112233445566" + std::to_string(10 + i);
+  }
+  s.reports[1].converged = false;
+  s.reports[1].unconverged = {"band G: residual 1.00e-03 after 2 iterations, tolerance 1.0e-06"};
+  write_solution_file(d, s, f);
+  const SolutionFile r = read_solution_file(d / "solution.h5");
+  ASSERT_EQ(r.reports.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const FrameReport &a = s.reports[i], &b = r.reports[i];
+    EXPECT_EQ(b.iterations, a.iterations);
+    EXPECT_EQ(b.residual, a.residual);
+    EXPECT_EQ(b.converged, a.converged);
+    EXPECT_EQ(b.unconverged, a.unconverged);
+    EXPECT_EQ(b.energy_rel_error, a.energy_rel_error);
+    EXPECT_EQ(b.balance_limit, a.balance_limit);
+    EXPECT_EQ(b.direct_rel_error, a.direct_rel_error);
+    EXPECT_EQ(b.seconds_direct, a.seconds_direct);
+    EXPECT_EQ(b.seconds_solve, a.seconds_solve);
+    EXPECT_EQ(b.source, a.source);
+    EXPECT_EQ(b.absorbed_walls, a.absorbed_walls);
+    EXPECT_EQ(b.absorbed_gas, a.absorbed_gas);
+    EXPECT_EQ(b.escaped, a.escaped);
+    EXPECT_EQ(b.left_out, a.left_out);
+    EXPECT_EQ(b.metrics, a.metrics);
+    EXPECT_EQ(b.medium_hash, a.medium_hash);
+  }
 }
 
 // `vst run` projects the solution it keeps in memory, `vst project` the one it reads: rounded

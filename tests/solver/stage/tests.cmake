@@ -6,3 +6,6 @@ foreach(t frame_problem solution_file)
 endforeach()
 vst_test(stage_convergence_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/convergence_test.cpp LIBS vst_solver_stage LABELS unit)
 target_link_libraries(stage_solution_file_test PRIVATE hdf5::hdf5)  # crafts float64 and damaged files
+# Frames one at a time: --frame, a solve cut short and resumed, settings that must not mix.
+vst_test(stage_solve_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/solve_stage_test.cpp
+         LIBS vst_test_direct_scenes vst_solver_stage LABELS unit)
