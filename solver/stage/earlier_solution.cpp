@@ -66,12 +66,13 @@ EarlierSolution read_earlier_solution(const fs::path& h5, const StageKey& key, c
   for (std::size_t i = 0; i < order.size(); ++i) {
     e.file.solution.frames[i] = s.solution.frames[order[i]];
     e.file.reports[i] = s.reports[order[i]];
+    e.index.push_back(std::ptrdiff_t(order[i]));
   }
   return e;
 }
 
-void put_frame(SolutionFile& s, FrameSolution frame, FrameReport report, const Solution& shape,
-               const std::vector<std::string>& band_names) {
+std::size_t put_frame(SolutionFile& s, FrameSolution frame, FrameReport report, const Solution& shape,
+                      const std::vector<std::string>& band_names, std::vector<std::ptrdiff_t>* stored) {
   if (s.solution.num_bands() == 0) {
     s.solution = Solution(shape.num_bands(), shape.num_patches(), shape.num_tets(), shape.sh_order(), {}, shape.method());
     s.band_names = band_names;
@@ -88,10 +89,13 @@ void put_frame(SolutionFile& s, FrameSolution frame, FrameReport report, const S
   if (at != frames.end() && at->time == frame.time) {
     frames[i] = std::move(frame);
     s.reports[i] = std::move(report);
+    if (stored) stored->at(i) = -1;
   } else {
     frames.insert(at, std::move(frame));
     s.reports.insert(s.reports.begin() + std::ptrdiff_t(i), std::move(report));
+    if (stored) stored->insert(stored->begin() + std::ptrdiff_t(i), -1);
   }
+  return i;
 }
 
 }  // namespace vst::solver

@@ -1,9 +1,11 @@
 #include "solver/stage/solution_file.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 #include "core/atomic_file.h"
@@ -70,9 +72,24 @@ void write_view(mesh::h5::Writer& w, const std::string& g, const Solution& sol, 
   }
 }
 
+// Frame `from` of the stored file into group `g` of `w`, as stored; it must be of `time`.
+void copy_frame(mesh::h5::Writer& w, const std::string& g, const mesh::h5::Reader& src, std::size_t from, double time) {
+  const std::string name = frame_group(from);
+  require(src.has_link(name) && src.read_real_attribute(name, "time") == time,
+          "solution file: a stored frame to copy is not of the time it stands for");
+  if (H5Ocopy(src.file.get(), name.c_str(), w.file.get(), g.c_str(), H5P_DEFAULT, H5P_DEFAULT) < 0)
+    w.fail("cannot copy " + name + " of " + src.path + " into '" + g + "'");
+}
+
 void write_h5(const std::string& tmp, const std::string& display, const SolutionFile& s, const mesh::MeshFile& m,
-              int compression) {
+              int compression, const StoredFrames* stored) {
   const Solution& sol = s.solution;
+  std::optional<mesh::h5::Reader> src;
+  if (stored) {
+    require(stored->index.size() == sol.frames.size(), "solution file: one stored index per frame");
+    if (std::any_of(stored->index.begin(), stored->index.end(), [](std::ptrdiff_t i) { return i >= 0; }))
+      src.emplace(stored->file.string());
+  }
   mesh::h5::Writer w(tmp, display, compression);
   w.write_string_attribute("/", "format", kFormat);
   w.write_integer_attribute("/", "format_version", kFormatVersion);
@@ -94,6 +111,10 @@ void write_h5(const std::string& tmp, const std::string& display, const Solution
   for (std::size_t fi = 0; fi < sol.frames.size(); ++fi) {
     const FrameSolution& f = sol.frames[fi];
     const std::string g = frame_group(fi);
+    if (src && stored->index[fi] >= 0) {
+      copy_frame(w, g, *src, std::size_t(stored->index[fi]), f.time);
+      continue;
+    }
     w.create_group(g, true);
     w.write_real_attribute(g, "time", f.time);
     w.write_reals(g + "/patch_radiance", {P, nb}, f.patch_radiance.data());
@@ -223,7 +244,8 @@ void round_to_stored_precision(Solution& s) {
   for (FrameSolution& f : s.frames) round_to_stored_precision(f);
 }
 
-void write_solution_file(const fs::path& folder, const SolutionFile& s, const mesh::MeshFile& m, int compression) {
+void write_solution_file(const fs::path& folder, const SolutionFile& s, const mesh::MeshFile& m, int compression,
+                         const StoredFrames* stored) {
   s.solution.validate();
   require(s.band_names.size() == std::size_t(s.solution.num_bands()), "solution file: one name per band");
   require(s.solution.num_tets() == m.mesh.num_tets() && s.solution.num_patches() == m.mesh.patches.size(),
@@ -234,7 +256,7 @@ void write_solution_file(const fs::path& folder, const SolutionFile& s, const me
   bool xdmf_placed = false;
   try {
     write_atomically(h5_path, [&](const fs::path& tmp) {
-      write_h5(tmp.string(), h5_path.string(), s, m, compression);
+      write_h5(tmp.string(), h5_path.string(), s, m, compression, stored);
       write_text_atomically(xdmf_path, xdmf);
       xdmf_placed = true;
     });

@@ -47,6 +47,7 @@
 // solution.xdmf: a temporal collection; per frame the tets (G, q, isotropic source per band)
 // and the boundary triangles (E, L_indirect per band), geometry from mesh.h5 beside it.
 #include <filesystem>
+#include <cstddef>
 #include <map>
 #include <string>
 #include <utility>
@@ -88,11 +89,21 @@ std::string mesh_fingerprint(const mesh::TetMesh& m);
 void round_to_stored_precision(Solution& s);
 void round_to_stored_precision(FrameSolution& f);
 
+// Frames of an existing solution file that are written again unchanged (a frame added to a
+// file, solve_stage.h): copied as stored (H5Ocopy takes the compressed chunks as they are), so
+// that adding a frame costs the encoding of that frame, not of the whole file.
+struct StoredFrames {
+  std::filesystem::path file;         // a solution.h5, normally the one being replaced
+  std::vector<std::ptrdiff_t> index;  // per frame written: its frame index in `file`; -1: from memory
+};
+
 // Writes solution.h5 and solution.xdmf into `folder` atomically (temporary names, renamed when
 // complete). Refuses inconsistent data (Solution::validate) before writing anything.
-// `compression`: deflate level 0 (off) .. 9 ([output] compression).
+// `compression`: deflate level 0 (off) .. 9 ([output] compression). `stored`: frames copied
+// from another file instead of written from `s` (each must hold the same time there:
+// vst::Error Internal otherwise).
 void write_solution_file(const std::filesystem::path& folder, const SolutionFile& s, const mesh::MeshFile& mesh,
-                         int compression = OutputSettings{}.compression);
+                         int compression = OutputSettings{}.compression, const StoredFrames* stored = nullptr);
 
 // Reads solution.h5; vst::Error(InputFile) naming the file and dataset on any problem. Every
 // field written is read back (reports included), so rewriting a file read keeps it as it was:

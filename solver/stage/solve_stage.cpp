@@ -236,7 +236,8 @@ SolutionFile solve_frames(const Case& c, const mesh::MeshFile& file, ProgressSin
 namespace {
 
 // The earlier solution.h5 this request may extend (table of solve_stage.h); empty if none.
-SolutionFile earlier_frames(const Case& c, const mesh::MeshFile& file, const fs::path& h5, const SolveRequest& request) {
+EarlierSolution earlier_frames(const Case& c, const mesh::MeshFile& file, const fs::path& h5,
+                               const SolveRequest& request) {
   if (!request.frame && !request.resume) return {};
   EarlierSolution e = read_earlier_solution(h5, solve_key(c, file), file);
   if (!e.exists) return {};
@@ -253,7 +254,13 @@ SolutionFile earlier_frames(const Case& c, const mesh::MeshFile& file, const fs:
   if (!e.unknown.empty())
     spdlog::info("{} also holds t = {} s, which mesh.h5's medium lacks: kept as they are", h5.string(),
                  times_text(e.unknown));
-  return std::move(e.file);
+  return e;
+}
+
+std::vector<double> times_of(const SolutionFile& s) {
+  std::vector<double> t;
+  for (const FrameSolution& f : s.solution.frames) t.push_back(f.time);
+  return t;
 }
 
 bool holds(const SolutionFile& s, double t) {
@@ -273,7 +280,10 @@ SolveReport run_solver_stage(const Case& c, const mesh::MeshFile& file, const fs
   } else {
     for (std::size_t f = 0; f < std::max<std::size_t>(1, file.medium_times.size()); ++f) wanted.push_back(f);
   }
-  SolutionFile s = earlier_frames(c, file, h5, request);
+  EarlierSolution earlier = earlier_frames(c, file, h5, request);
+  SolutionFile s = std::move(earlier.file);
+  // Where each frame of `s` lies in the file at h5: rewritten, those are copied, not encoded.
+  StoredFrames stored{h5, std::move(earlier.index)};
   const std::size_t held = s.solution.frames.size();
   SolveReport report;
   std::vector<std::size_t> todo;
@@ -290,26 +300,23 @@ SolveReport run_solver_stage(const Case& c, const mesh::MeshFile& file, const fs
                  times_text(report.reused), todo.size());
   else if (request.frame && held > 0)
     spdlog::info("{} holds {} frame(s) of these settings (t = {} s); {} t = {:g} s", h5.string(), held,
-                 times_text([&] {
-                   std::vector<double> t;
-                   for (const auto& f : s.solution.frames) t.push_back(f.time);
-                   return t;
-                 }()),
-                 holds(s, frame_time(file, wanted[0])) ? "solving again" : "adding", frame_time(file, wanted[0]));
+                 times_text(times_of(s)), holds(s, frame_time(file, wanted[0])) ? "solving again" : "adding",
+                 frame_time(file, wanted[0]));
   set_provenance(c, file, s);
   for (std::size_t f : todo) {
     SolvedFrame solved = solve_frame(c, file, f, progress);
     // What `vst project` will read back, for `vst run` to project too (solution_file.h).
     round_to_stored_precision(solved.frame);
     report.solved.push_back(solved.frame.time);
-    put_frame(s, std::move(solved.frame), std::move(solved.report), solved.shape, solved.band_names);
+    put_frame(s, std::move(solved.frame), std::move(solved.report), solved.shape, solved.band_names, &stored.index);
     // Written after every frame, marked unconverged where it is, so that a kill loses only the
     // frame in progress and the user can inspect what stopped short.
     const auto tw = std::chrono::steady_clock::now();
     {
       ProgressStep step(progress, "writing " + h5.string());
-      write_solution_file(out_dir, s, file, c.output.compression);
+      write_solution_file(out_dir, s, file, c.output.compression, &stored);
     }
+    for (std::size_t i = 0; i < stored.index.size(); ++i) stored.index[i] = std::ptrdiff_t(i);
     const double sw = seconds_since(tw);
     report.seconds_writing += sw;
     spdlog::info("wrote {} ({} frame(s)) in {:.2f} s", h5.string(), s.solution.frames.size(), sw);

@@ -190,6 +190,50 @@ TEST(SolutionFile, RoundedSolutionReadsBackBitForBit) {
   }
 }
 
+// A frame added to a file: the frames it had are copied as stored (here: undeflated, as the
+// earlier file was written), the new one encoded; every frame reads back as written, in order.
+TEST(SolutionFile, StoredFramesAreCopiedAsTheyAre) {
+  const fs::path a = temp_dir("stored_a"), b = temp_dir("stored_b");
+  const mesh::MeshFile f = box_file();
+  SolutionFile s = random_solution(f, 1, 3);  // t = 0, 10, 20
+  round_to_stored_precision(s.solution);
+  write_solution_file(a, s, f, 0);
+  SolutionFile more = s;
+  more.solution.frames.insert(more.solution.frames.begin() + 1, random_solution(f, 1, 2).solution.frames[1]);
+  more.solution.frames[1].time = 5;
+  round_to_stored_precision(more.solution);
+  more.reports.insert(more.reports.begin() + 1, s.reports[0]);
+  const StoredFrames stored{a / "solution.h5", {0, -1, 1, 2}};
+  write_solution_file(b, more, f, 9, &stored);
+  const SolutionFile r = read_solution_file(b / "solution.h5");
+  ASSERT_EQ(r.solution.frames.size(), 4u);
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(r.solution.frames[i].time, more.solution.frames[i].time);
+    EXPECT_EQ(r.solution.frames[i].tet_source, more.solution.frames[i].tet_source) << i;
+    EXPECT_EQ(r.solution.frames[i].patch_irradiance, more.solution.frames[i].patch_irradiance) << i;
+    EXPECT_EQ(r.reports[i].iterations, more.reports[i].iterations) << i;
+  }
+  mesh::h5::Reader h5((b / "solution.h5").string());
+  auto deflated = [&](const std::string& name) {
+    mesh::h5::Dataset ds(H5Dopen2(h5.file.get(), name.c_str(), H5P_DEFAULT));
+    mesh::h5::PropertyList dcpl(H5Dget_create_plist(ds.get()));
+    for (int i = 0; i < H5Pget_nfilters(dcpl.get()); ++i) {
+      unsigned flags = 0, config = 0;
+      std::size_t n = 0;
+      if (H5Pget_filter2(dcpl.get(), unsigned(i), &flags, &n, nullptr, 0, nullptr, &config) == H5Z_FILTER_DEFLATE)
+        return true;
+    }
+    return false;
+  };
+  EXPECT_FALSE(deflated("/frame_0000/tet_source"));  // copied from the undeflated file
+  EXPECT_TRUE(deflated("/frame_0001/tet_source"));   // written now
+  EXPECT_FALSE(deflated("/frame_0003/tet_source"));
+  // A stored frame of another time than the one it stands for: refused, nothing written.
+  const StoredFrames wrong{a / "solution.h5", {1, -1, 1, 2}};
+  EXPECT_THROW(write_solution_file(b, more, f, 9, &wrong), Error);
+  EXPECT_EQ(read_solution_file(b / "solution.h5").solution.frames.size(), 4u);
+}
+
 // Earlier builds wrote every field as float64 (and other tools may write them unchunked):
 // such a file reads, to the last bit.
 TEST(SolutionFile, Float64FilesOfEarlierBuildsStillRead) {
