@@ -1,4 +1,4 @@
-// solution.h5: per-patch fields, times and reports read back bit for bit, per-tet fields as
+// solution.h5: per-patch fields, times and reports (every field) read back bit for bit, per-tet fields as
 // their float32 rounding (exactly what round_to_stored_precision gives), files of earlier
 // builds (float64, unfiltered) still read, a smooth field is stored several times smaller than
 // its raw doubles; a solution of another mesh, an inconsistent solution and a damaged file are
@@ -129,6 +129,47 @@ TEST(SolutionFile, RoundTripKeepsPatchFieldsExactAndTetFieldsToFloat32) {
   EXPECT_EQ(items, 3u * 3 * 5);  // frames x bands x (G, q, source, E, L_indirect)
 }
 
+// Adding a frame to a file rewrites the frames read from it (solve_stage.h): every report field
+// must come back as written, or the rewrite would lose it.
+TEST(SolutionFile, EveryReportFieldReadsBack) {
+  const fs::path d = temp_dir("reports");
+  const mesh::MeshFile f = box_file();
+  SolutionFile s = random_solution(f, 0, 2);
+  for (std::size_t i = 0; i < 2; ++i) {
+    FrameReport& r = s.reports[i];
+    r.balance_limit = 1e-5;
+    r.direct_rel_error = 3e-9 * double(i + 1);
+    r.seconds_direct = 1.25;
+    r.seconds_solve = 0.5 + double(i);
+    r.metrics = {{"gas_zones", 12.0}, {"rays", 4000.0 + double(i)}};  // in name order, as they come back
+    r.medium_hash = "00112233445566" + std::to_string(10 + i);
+  }
+  s.reports[1].converged = false;
+  s.reports[1].unconverged = {"band G: residual 1.00e-03 after 2 iterations, tolerance 1.0e-06"};
+  write_solution_file(d, s, f);
+  const SolutionFile r = read_solution_file(d / "solution.h5");
+  ASSERT_EQ(r.reports.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const FrameReport &a = s.reports[i], &b = r.reports[i];
+    EXPECT_EQ(b.iterations, a.iterations);
+    EXPECT_EQ(b.residual, a.residual);
+    EXPECT_EQ(b.converged, a.converged);
+    EXPECT_EQ(b.unconverged, a.unconverged);
+    EXPECT_EQ(b.energy_rel_error, a.energy_rel_error);
+    EXPECT_EQ(b.balance_limit, a.balance_limit);
+    EXPECT_EQ(b.direct_rel_error, a.direct_rel_error);
+    EXPECT_EQ(b.seconds_direct, a.seconds_direct);
+    EXPECT_EQ(b.seconds_solve, a.seconds_solve);
+    EXPECT_EQ(b.source, a.source);
+    EXPECT_EQ(b.absorbed_walls, a.absorbed_walls);
+    EXPECT_EQ(b.absorbed_gas, a.absorbed_gas);
+    EXPECT_EQ(b.escaped, a.escaped);
+    EXPECT_EQ(b.left_out, a.left_out);
+    EXPECT_EQ(b.metrics, a.metrics);
+    EXPECT_EQ(b.medium_hash, a.medium_hash);
+  }
+}
+
 // `vst run` projects the solution it keeps in memory, `vst project` the one it reads: rounded
 // first, the two are the same numbers.
 TEST(SolutionFile, RoundedSolutionReadsBackBitForBit) {
@@ -147,6 +188,50 @@ TEST(SolutionFile, RoundedSolutionReadsBackBitForBit) {
       EXPECT_EQ(a.patch_radiance, b.patch_radiance) << level;
     }
   }
+}
+
+// A frame added to a file: the frames it had are copied as stored (here: undeflated, as the
+// earlier file was written), the new one encoded; every frame reads back as written, in order.
+TEST(SolutionFile, StoredFramesAreCopiedAsTheyAre) {
+  const fs::path a = temp_dir("stored_a"), b = temp_dir("stored_b");
+  const mesh::MeshFile f = box_file();
+  SolutionFile s = random_solution(f, 1, 3);  // t = 0, 10, 20
+  round_to_stored_precision(s.solution);
+  write_solution_file(a, s, f, 0);
+  SolutionFile more = s;
+  more.solution.frames.insert(more.solution.frames.begin() + 1, random_solution(f, 1, 2).solution.frames[1]);
+  more.solution.frames[1].time = 5;
+  round_to_stored_precision(more.solution);
+  more.reports.insert(more.reports.begin() + 1, s.reports[0]);
+  const StoredFrames stored{a / "solution.h5", {0, -1, 1, 2}};
+  write_solution_file(b, more, f, 9, &stored);
+  const SolutionFile r = read_solution_file(b / "solution.h5");
+  ASSERT_EQ(r.solution.frames.size(), 4u);
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(r.solution.frames[i].time, more.solution.frames[i].time);
+    EXPECT_EQ(r.solution.frames[i].tet_source, more.solution.frames[i].tet_source) << i;
+    EXPECT_EQ(r.solution.frames[i].patch_irradiance, more.solution.frames[i].patch_irradiance) << i;
+    EXPECT_EQ(r.reports[i].iterations, more.reports[i].iterations) << i;
+  }
+  mesh::h5::Reader h5((b / "solution.h5").string());
+  auto deflated = [&](const std::string& name) {
+    mesh::h5::Dataset ds(H5Dopen2(h5.file.get(), name.c_str(), H5P_DEFAULT));
+    mesh::h5::PropertyList dcpl(H5Dget_create_plist(ds.get()));
+    for (int i = 0; i < H5Pget_nfilters(dcpl.get()); ++i) {
+      unsigned flags = 0, config = 0;
+      std::size_t n = 0;
+      if (H5Pget_filter2(dcpl.get(), unsigned(i), &flags, &n, nullptr, 0, nullptr, &config) == H5Z_FILTER_DEFLATE)
+        return true;
+    }
+    return false;
+  };
+  EXPECT_FALSE(deflated("/frame_0000/tet_source"));  // copied from the undeflated file
+  EXPECT_TRUE(deflated("/frame_0001/tet_source"));   // written now
+  EXPECT_FALSE(deflated("/frame_0003/tet_source"));
+  // A stored frame of another time than the one it stands for: refused, nothing written.
+  const StoredFrames wrong{a / "solution.h5", {1, -1, 1, 2}};
+  EXPECT_THROW(write_solution_file(b, more, f, 9, &wrong), Error);
+  EXPECT_EQ(read_solution_file(b / "solution.h5").solution.frames.size(), 4u);
 }
 
 // Earlier builds wrote every field as float64 (and other tools may write them unchunked):
