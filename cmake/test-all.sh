@@ -6,7 +6,7 @@
 #     that is packaged (.ci/package);
 #   - the sanitizer tree (.ci/sanitize: -O1 with ASan + UBSan, warnings as errors)
 #     builds and runs the unit and regression tests;
-#   - the fuzz tree (.ci/fuzz ci: clang, fixed seed and executions, about 30 s per target)
+#   - the fuzz tree (.ci/fuzz ci: clang, fixed seed and executions, about 15 s per target)
 #     fuzzes every reader.
 # No test program is built twice. Prints each phase's wall time, and the table of all phases at
 # the end (also when a phase fails). `cmake --build build` alone still builds every test
