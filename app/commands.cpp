@@ -239,7 +239,9 @@ int project(const Options& o, const Case& c, const mesh::MeshFile& m, const solv
   projection::ProjectionOptions options;
   options.merge = merge;
   const auto report = projection::run_projection_stage(c, m, solution, out, &progress, cameras, frame, options);
-  for (const auto& n : report.notes) spdlog::info("left out: {}", n);
+  // The stage's notes say themselves what was left out and why (and what each frame's
+  // view-independent direct light cost), so they are logged as they are.
+  for (const auto& n : report.notes) spdlog::info("projection: {}", n);
   spdlog::info("projection: {} images, {} sensors, {} signs; {} rays, {} tet steps in {:.2f} s ({:.3g} rays/s)",
                report.images, report.sensors, report.signs, report.rays, report.tet_steps, report.render_seconds,
                report.render_seconds > 0 ? double(report.rays) / report.render_seconds : 0.0);
