@@ -10,34 +10,14 @@
 
 #include "mesh/io/mesh_file.h"
 #include "solver/stage/solution_file.h"
+#include "tests/app/cli_run.h"
 
 namespace fs = std::filesystem;
 
 namespace {
-struct CliRun {
-  int status;
-  std::string output;  // stdout + stderr
-};
-
-// dir: where it runs (relative paths on the command line resolve against it); "": here.
-CliRun run_vst(const std::string& args, const fs::path& dir = {}) {
-  const std::string cd = dir.empty() ? std::string() : "cd '" + dir.string() + "' && ";
-  const std::string cmd = cd + std::string(VST_BINARY) + " " + args + " 2>&1";
-  CliRun r{0, {}};
-  FILE* p = ::popen(cmd.c_str(), "r");
-  char buf[4096];
-  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) r.output.append(buf, n);
-  const int st = ::pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : 128;
-  return r;
-}
-
-fs::path temp_dir(const std::string& name) {
-  fs::path d = fs::temp_directory_path() / ("vst_cli_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+using vst::testing::CliRun;
+using vst::testing::run_vst;
+fs::path temp_dir(const std::string& name) { return vst::testing::temp_dir("vst_cli", name); }
 
 void write(const fs::path& p, const std::string& s) { std::ofstream(p) << s; }
 std::string slurp(const fs::path& p) {

@@ -12,34 +12,16 @@
 
 #include "mesh/io/mesh_file.h"
 #include "solver/stage/solution_file.h"
+#include "tests/app/cli_run.h"
 #include "tests/app/frames_case.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct CliRun {
-  int status;
-  std::string output;  // stdout + stderr
-};
-
-CliRun run_vst(const std::string& args) {
-  const std::string cmd = std::string(VST_BINARY) + " " + args + " 2>&1";
-  CliRun r{0, {}};
-  FILE* p = ::popen(cmd.c_str(), "r");
-  char buf[4096];
-  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) r.output.append(buf, n);
-  const int st = ::pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : 128;
-  return r;
-}
-
-fs::path temp_dir(const std::string& name) {
-  fs::path d = fs::temp_directory_path() / ("vst_resume_cli_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+using vst::testing::CliRun;
+using vst::testing::run_vst;
+fs::path temp_dir(const std::string& name) { return vst::testing::temp_dir("vst_resume_cli", name); }
 
 std::string bytes(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
