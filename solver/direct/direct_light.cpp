@@ -52,8 +52,12 @@ DirectLight::DirectLight(const mesh::TetWalker& walker, const MediumOptics& medi
     phase_table_.emplace(h);
   }
   light_tet_.assign(lights.size(), -1);
-  for (std::size_t i = 0; i < lights.size(); ++i)
+  cells_.resize(lights.size());
+  for (std::size_t i = 0; i < lights.size(); ++i) {
     if (lights[i].kind == SceneLight::Kind::Point) light_tet_[i] = walker.locate(lights[i].point->position());
+    if (lights[i].kind == SceneLight::Kind::Area)
+      cells_[i] = EmitterCells(*lights[i].area, strata_side(settings.area_samples), medium.num_bands());
+  }
 }
 
 void DirectLight::gather(const ScenePoint& x, const glm::dvec3& normal, std::uint64_t seed, bool volume, const char* skip,
@@ -86,7 +90,12 @@ void DirectLight::gather(const ScenePoint& x, const glm::dvec3& normal, std::uin
       add(value, wi);
       continue;
     }
-    // Area (and other non-delta) lights: k x k stratified samples of the light's own sampling.
+    if (l.kind == SceneLight::Kind::Area) {
+      // Deterministic: the emitter's cells as cosine-law nodes, refined near x (emitter_cells.h).
+      for (const EmitterCell& c : cells_[li].cells()) area_cell_exact(li, c, x, normal, volume, add);
+      continue;
+    }
+    // Other non-delta lights: k x k stratified samples of the light's own sampling.
     const int k = strata_side(settings_.area_samples), n = k * k;
     Rng rng(mix_seed(seed, li));
     for (int i = 0; i < n; ++i) {

@@ -7,8 +7,8 @@
 // Settings (DirectSettings):
 // | field              | unit | default | meaning                                                    |
 // |--------------------|------|---------|------------------------------------------------------------|
-// | area_samples       | -    | 16      | stratified points per area light per query point (k x k,    |
-// |                    |      |         | k = ceil(sqrt n)); RMS error ~ 0.1 / n for smooth emitters  |
+// | area_samples       | -    | 16      | k x k top-level cells of an area light (k = ceil(sqrt n)),  |
+// |                    |      |         | refined near a receiver (emitter_cells.h); deterministic    |
 // | scatter_samples    | -    | 1       | distance samples per point light per view segment           |
 // |                    |      |         | (in_scatter) or per whole ray (in_scatter_path)             |
 // |                    |      |         | (stratified; area lights: rounded up to k x k)              |
@@ -56,9 +56,11 @@
 #include <span>
 #include <vector>
 
+#include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
 #include "mesh/field/tet_walker.h"
+#include "solver/direct/emitter_cells.h"
 #include "solver/direct/medium_optics.h"
 #include "solver/direct/sampling.h"
 #include "solver/direct/scene_lights.h"
@@ -204,6 +206,45 @@ private:
   std::vector<std::int32_t> light_tet_;         // tet containing each point light, -1 if none
   optics::GaussLegendreRule gauss_;             // near_order nodes on [-1, 1]
   std::optional<PhaseAngleTable> phase_table_;  // band-mean phase in Kulla-Fajardo's angle
+  std::vector<EmitterCells> cells_;             // per light: the cells of an area light (else empty)
+  // emitter_cells.h: at points a cell is refined while wider than kPointRatio x its distance
+  // (the node rule's error for that cell is then below ~1 %), at most kMaxCellDepth times.
+  static constexpr double kPointRatio = 0.25;
+  static constexpr int kMaxCellDepth = 6;
+  // Tet means of area lights from vertex depths (direct_area_volume.cpp): the barycentric
+  // g is used where the vertices' g spread times the distance stays below this optical depth
+  // (so T is within that fraction); elsewhere the rule point walks.
+  static constexpr double kSmoothDepth = 0.05;
+  // The direct flux of area light l into every boundary face (lm per band, face-major), by the
+  // projected solid angle of each face from each cell (direct_patch.cpp).
+  void area_patch_flux(std::size_t l, std::vector<double>& face_flux) const;
+  // Adds area light l's tet-mean fluence and flux to out (direct_area_volume.cpp).
+  void area_tet_fluence(std::size_t l, TetDirect& out) const;
+  // The direct light of one cell of area light l at x, refined near x, by exact walks; calls
+  // add(value, wi) per leaf (value: lx at normal incidence). volume: no cosine cut at x.
+  template <class Add>
+  void area_cell_exact(std::size_t l, const EmitterCell& cell, const ScenePoint& x, const glm::dvec3& normal, bool volume,
+                       const Add& add) const;
 };
+
+template <class Add>
+void DirectLight::area_cell_exact(std::size_t l, const EmitterCell& cell, const ScenePoint& x, const glm::dvec3& normal,
+                                  bool volume, const Add& add) const {
+  const EmitterCells& cells = cells_[l];
+  const glm::dvec3 n = cells.normal();
+  cells.visit_cell(
+      cell, kPointRatio, kMaxCellDepth, [&](const EmitterCell& c) { return glm::length(c.centre() - x.position); },
+      [&](const EmitterCell& c) {
+        const glm::dvec3 v = c.centre() - x.position;
+        const double r = glm::length(v);
+        if (!(r > 0)) return;
+        const glm::dvec3 wi = v / r;
+        const double cos_l = -glm::dot(wi, n);
+        if (!(cos_l > 0) || (!volume && !(glm::dot(normal, wi) > 0))) return;
+        BandSpectrum value = c.radiance_area * (cos_l / (r * r));
+        value *= transmittance_.along(x, wi, r);
+        add(value, wi);
+      });
+}
 
 }  // namespace vst::direct

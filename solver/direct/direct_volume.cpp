@@ -2,7 +2,6 @@
 #include <cstdio>
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <vector>
 
 #include <glm/geometric.hpp>
@@ -17,8 +16,21 @@ namespace vst::direct {
 PatchDirect DirectLight::patch_irradiance() const {
   const int nb = num_bands();
   const std::size_t nf = mesh_.boundary_faces.size();
-  std::vector<double> face(nf * std::size_t(nb), 0.0), area(nf, 0.0);
+  std::vector<double> face(nf * std::size_t(nb), 0.0), face_area(nf, 0.0);
   const int k = strata_side(settings_.patch_points), n = k * k;
+  // Area lights are integrated over each face exactly (projected solid angles, direct_patch.cpp);
+  // the point rule below takes the point-like lights only.
+  std::vector<char> is_area(lights_.size(), 0);
+  bool any_area = false;
+  for (std::size_t l = 0; l < lights_.size(); ++l) any_area |= (is_area[l] = lights_[l].kind == SceneLight::Kind::Area);
+  std::vector<double> area_flux;
+  if (any_area) {
+    area_flux.assign(nf * std::size_t(nb), 0.0);
+    for (std::size_t l = 0; l < lights_.size(); ++l)
+      if (is_area[l]) area_patch_flux(l, area_flux);
+  }
+  bool any_point = false;
+  for (std::size_t l = 0; l < lights_.size(); ++l) any_point |= !is_area[l];
   parallel_for(0, std::int64_t(nf), Schedule::dynamic(32), [&](std::int64_t fl) {
     const std::size_t f = std::size_t(fl);
     const auto& tri = mesh_.boundary_faces[f];
@@ -28,21 +40,27 @@ PatchDirect DirectLight::patch_irradiance() const {
     const std::uint64_t face_seed = mix_seed(settings_.seed, f);
     Rng rng(face_seed);
     BandSpectrum sum(nb);
-    for (int i = 0; i < n; ++i) {
+    for (int i = 0; i < n && any_point; ++i) {
       // Stratified points of the square mapped onto the triangle (uniform in area).
       const glm::dvec2 b = square_to_triangle(stratified_2d(i, k, rng));
       const ScenePoint x{b.x * p0 + b.y * p1 + (1.0 - b.x - b.y) * p2, mesh_.boundary_face_tet[f], std::int32_t(f)};
-      sum += irradiance(x, inward, mix_seed(face_seed, std::uint64_t(i) + 1));
+      IncidentDirect one{BandSpectrum(nb), BandSpectrum(nb), {BandSpectrum(nb), BandSpectrum(nb), BandSpectrum(nb)}};
+      gather(x, inward, mix_seed(face_seed, std::uint64_t(i) + 1), false, is_area.data(), one);
+      sum += one.irradiance;
     }
-    area[f] = mesh_.boundary_face_area(f);
-    for (int band = 0; band < nb; ++band) face[f * std::size_t(nb) + std::size_t(band)] = sum[band] / double(n) * area[f];
+    face_area[f] = mesh_.boundary_face_area(f);
+    for (int band = 0; band < nb; ++band) {
+      double& v = face[f * std::size_t(nb) + std::size_t(band)];
+      v = sum[band] / double(n) * face_area[f];
+      if (any_area) v += area_flux[f * std::size_t(nb) + std::size_t(band)];
+    }
   });
   // Serial reduction in face order: the same sums for any thread count.
   PatchDirect out{BandField(mesh_.patches.size(), nb)};
   std::vector<double> patch_area(mesh_.patches.size(), 0.0);
   for (std::size_t f = 0; f < nf; ++f) {
     const std::size_t p = std::size_t(mesh_.boundary_face_patch[f]);
-    patch_area[p] += area[f];
+    patch_area[p] += face_area[f];
     for (int band = 0; band < nb; ++band) out.irradiance(p, band) += face[f * std::size_t(nb) + std::size_t(band)];
   }
   for (std::size_t p = 0; p < patch_area.size(); ++p)
@@ -57,7 +75,13 @@ TetDirect DirectLight::tet_source() const {
   TetDirect out{BandField(nt, nb), BandField(nt, nb), BandField(nt, nb), std::vector<double>(nt * std::size_t(nb) * 3, 0.0)};
   const auto base_rule = tet_rule(settings_.tet_points), thick_rule = tet_rule(14);
   const std::size_t nl = lights_.size();
-  parallel_for(0, std::int64_t(nt), Schedule::dynamic(16), [&](std::int64_t tl) {
+  std::vector<char> is_area(nl, 0);
+  bool any_point = false;
+  for (std::size_t l = 0; l < nl; ++l) {
+    is_area[l] = lights_[l].kind == SceneLight::Kind::Area;
+    any_point = any_point || !is_area[l];
+  }
+  if (any_point) parallel_for(0, std::int64_t(nt), Schedule::dynamic(16), [&](std::int64_t tl) {
     const std::size_t t = std::size_t(tl);
     const auto& tv = mesh_.tets[t];
     glm::dvec3 p[4];
@@ -67,8 +91,9 @@ TetDirect DirectLight::tet_source() const {
     for (const auto& v : p) radius = std::max(radius, glm::length(v - centroid));
     const double volume = mesh_.tet_volume(t);
     const std::uint64_t tet_seed = mix_seed(settings_.seed ^ 0x7e7ull, t);
-    // Point lights close to the tet: the near-field direction integral (exact in r).
-    std::vector<char> near(nl, 0);
+    // Point lights close to the tet: the near-field direction integral (exact in r). Area
+    // lights are left to area_tet_fluence below.
+    std::vector<char> near(is_area);
     bool near_thick = false;  // a near light fell back to the point rule: use the degree-5 one
     double g[optics::kMaxBands] = {}, q[3 * optics::kMaxBands] = {};
     for (std::size_t l = 0; l < nl; ++l) {
@@ -114,11 +139,18 @@ TetDirect DirectLight::tet_source() const {
     }
     for (int b = 0; b < nb; ++b) {
       out.fluence(t, b) = g[b];
-      out.source(t, b) = medium_.sigma_s(std::int32_t(t), b) * g[b];
-      out.absorbed(t, b) = medium_.extinction(std::int32_t(t), b) * g[b] * volume;
       for (int a = 0; a < 3; ++a) out.flux[(t * std::size_t(nb) + std::size_t(b)) * 3 + std::size_t(a)] = q[a * nb + b];
     }
   });
+  for (std::size_t l = 0; l < nl; ++l)
+    if (is_area[l]) area_tet_fluence(l, out);
+  for (std::size_t t = 0; t < nt; ++t) {
+    const double volume = mesh_.tet_volume(t);
+    for (int b = 0; b < nb; ++b) {
+      out.source(t, b) = medium_.sigma_s(std::int32_t(t), b) * out.fluence(t, b);
+      out.absorbed(t, b) = medium_.extinction(std::int32_t(t), b) * out.fluence(t, b) * volume;
+    }
+  }
   return out;
 }
 

@@ -23,15 +23,19 @@ SurfaceEmission::SurfaceEmission(double luminance, const Rgb& color, std::shared
     : bands_(bands), luminance_(luminance), color_(color), texture_(std::move(texture)) {
   require(luminance >= 0, "surface luminance must be >= 0");
   plain_ = optics::BandSpectrum(bands.size());
+  mean_ = plain_;
   if (luminance <= 0) return;
   if (!texture_) {
     plain_ = bands.emission(color, luminance);
+    mean_ = plain_;
     min_ = max_ = luminance;
     return;
   }
   double sum = 0, lo = std::numeric_limits<double>::infinity(), hi = 0;
   for (const glm::dvec3& t : texture_->texels()) {
-    double y = bands.luminance(bands.from_rgb(t * color));
+    const BandSpectrum r = bands.from_rgb(t * color);
+    mean_ += r;
+    double y = bands.luminance(r);
     sum += y;
     lo = std::min(lo, y);
     hi = std::max(hi, y);
@@ -39,6 +43,7 @@ SurfaceEmission::SurfaceEmission(double luminance, const Rgb& color, std::shared
   double mean = sum / static_cast<double>(texture_->texels().size());
   require(mean > 0, "emission texture is black: it cannot carry a luminance");
   norm_ = luminance / mean;
+  mean_ *= norm_ / static_cast<double>(texture_->texels().size());
   min_ = lo * norm_;
   max_ = hi * norm_;
 }

@@ -33,6 +33,9 @@ public:
   double mean_luminance() const { return luminance_; }  // cd/m^2
   BandSpectrum radiance(glm::dvec2 uv) const;           // cd/m^2 per band
   double luminance(glm::dvec2 uv) const;                // cd/m^2
+  // The exact mean of radiance(uv) over the texels (cd/m^2 per band): what the emitter's flux
+  // pi A mean carries per band (its luminance is mean_luminance()).
+  const BandSpectrum& mean_radiance() const { return mean_; }
   double min_luminance() const { return min_; }         // over texels
   double max_luminance() const { return max_; }
 
@@ -44,6 +47,7 @@ private:
   double norm_ = 1.0;  // luminance / mean texel Y
   double min_ = 0, max_ = 0;
   BandSpectrum plain_;
+  BandSpectrum mean_;
 };
 
 struct RectangleFrame {
@@ -60,6 +64,8 @@ public:
 
   const glm::dvec3& normal() const { return normal_; }
   double area() const { return area_; }
+  const RectangleFrame& frame() const { return frame_; }
+  const SurfaceEmission& emission() const { return *emission_; }
   // Radiance leaving point origin + u edge_u + v edge_v towards `direction` (0 behind).
   BandSpectrum radiance(glm::dvec2 uv, const glm::dvec3& direction) const;
 

@@ -219,24 +219,45 @@ TEST(DirectIrradiance, EmittingRectangleMatchesViewFactorAndConverges) {
   const double h = 2.2;
   const glm::dvec3 p(2.0, 1.95, 3.0 - h);
   const double exact = std::numbers::pi * 800.0 * 4 * corner_view_factor(0.5, 0.25, h);
-  double previous_rms = 1e300;
-  for (int n : {4, 16, 64, 256, 1024}) {
+  double previous = 1e300;
+  for (int n : {16, 64, 256, 1024}) {
     DirectSettings s;
     s.area_samples = n;
     const DirectLight direct(*room.walker, vacuum, lights, s);
-    double sq = 0;
-    const int seeds = 40;
-    for (int k = 0; k < seeds; ++k) {
-      const double e = direct.irradiance(ScenePoint{p, -1, -1}, {0, 0, 1}, std::uint64_t(k))[0];
-      sq += (e - exact) * (e - exact);
-    }
-    const double rms = std::sqrt(sq / seeds) / exact;
-    // Jittered strata on a smooth integrand: RMS error ~ 1/n; stated bound 0.3 / n.
-    EXPECT_LT(rms, 0.3 / n) << n;
-    if (n > 4) { EXPECT_LT(rms, 0.4 * previous_rms) << n; }
-    previous_rms = rms;
-    std::printf("emitting rectangle: %4d samples, RMS relative error %.2e\n", n, rms);
+    const double e = direct.irradiance(ScenePoint{p, -1, -1}, {0, 0, 1}, 0)[0];
+    // Deterministic cells (emitter_cells.h): the seed changes nothing.
+    EXPECT_EQ(direct.irradiance(ScenePoint{p, -1, -1}, {0, 0, 1}, 12345)[0], e);
+    const double err = std::abs(e - exact) / exact;
+    // The midpoint rule over the cells: error ~ (cell / distance)^2, so ~ 1/n; measured
+    // 2.4e-3 at 16 cells, falling 4x per 4x cells.
+    EXPECT_LT(err, 0.05 / n) << n;
+    EXPECT_LT(err, 0.3 * previous) << n;
+    previous = err;
+    std::printf("emitting rectangle: %4d cells, relative error %.2e\n", n, err);
   }
+}
+
+TEST(DirectIrradiance, EmittingRectangleRefinesNearAReceiver) {
+  // A point 2 cm under the middle of a 1 m x 0.5 m panel: E tends to pi L (the panel fills
+  // the hemisphere) and 4 x 4 plain nodes would be far off (the nearest 8 cm away gives
+  // L A_c / r^2 = 4.9 L); the refined cells stay within 1 %.
+  Room room(false);
+  const optics::BandSet grey = optics::BandSet::grey();
+  SurfaceRegion region;
+  region.name = "panel";
+  region.lo = {1.5, 1.7, 3.0};
+  region.hi = {2.5, 2.2, 3.0};
+  Material mat;
+  mat.name = "panel";
+  mat.luminance = 800.0;
+  SceneLights lights;
+  lights.add(lights::make_surface_emitter(region, mat, {0, 0, -1}, grey));
+  const MediumOptics vacuum = MediumOptics::vacuum(1);
+  const double h = 0.02;
+  const double exact = std::numbers::pi * 800.0 * 4 * corner_view_factor(0.5, 0.25, h);
+  const DirectLight direct(*room.walker, vacuum, lights, DirectSettings{});
+  const double e = direct.irradiance(ScenePoint{glm::dvec3(2.0, 1.95, 3.0 - h), -1, -1}, {0, 0, 1}, 0)[0];
+  EXPECT_NEAR(e / exact, 1.0, 1e-2);
 }
 
 TEST(SceneLights, FromCaseTakesEmitterSideFromPatches) {

@@ -6,5 +6,7 @@ foreach(t medium_optics transmittance direct_light in_scatter scatter_path solut
            LIBS vst_test_direct_scenes vst_solver_direct LABELS unit)
 endforeach()
 # The determinism check sets the OpenMP thread count itself.
+vst_test(direct_emitter_cells_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/emitter_cells_test.cpp
+         LIBS vst_test_direct_scenes vst_solver_direct OpenMP::OpenMP_CXX LABELS unit)
 vst_test(direct_tet_source_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/tet_source_test.cpp
          LIBS vst_test_direct_scenes vst_solver_direct OpenMP::OpenMP_CXX LABELS unit)
