@@ -52,6 +52,7 @@ public:
   const std::string* text() const;                 // a string
   std::optional<double> number() const;            // a number (integer or not)
   std::optional<std::int64_t> integer() const;     // a number with no fraction or exponent
+  bool is_null() const { return std::holds_alternative<std::nullptr_t>(v_); }
 
 private:
   void write(std::string& out, int indent) const;

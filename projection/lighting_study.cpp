@@ -41,6 +41,11 @@ void csv_rows(std::ostringstream& o, const std::string& kind, const std::string&
   }
 }
 
+void keep(std::vector<PointSample>& out, const std::string& kind, const std::string& name,
+          const std::vector<EvalPoint>& pts, const PointIlluminance& E, glm::dvec2 cell) {
+  for (std::size_t i = 0; i < pts.size(); ++i) out.push_back({kind, name, pts[i], cell, E.direct[i], E.total[i]});
+}
+
 }  // namespace
 
 LightingStudy::LightingStudy(const Case& c, const mesh::TetMesh& mesh, const solver::Solution* solution, bool reference,
@@ -133,6 +138,7 @@ LightingStudy::FrameResult LightingStudy::evaluate(const LightingFrame& f) const
     const PointIlluminance E = illuminance_at(routes_[i].points, scene, bands_, mix_seed(name_hash(r.name), f.index));
     csv_rows(csv, "route", r.name, routes_[i].points, E);
     record("route", r.name, E);
+    keep(out.samples, "route", r.name, routes_[i].points, E, glm::dvec2(0));
     add(route_rules(r, routes_[i], E.direct, "direct", total_, c_.rules));
     if (total_) add(route_rules(r, routes_[i], E.total, "total", total_, c_.rules));
   }
@@ -141,6 +147,9 @@ LightingStudy::FrameResult LightingStudy::evaluate(const LightingFrame& f) const
     const PointIlluminance E = illuminance_at(areas_[i].points, scene, bands_, mix_seed(name_hash(a.name), f.index));
     csv_rows(csv, "area", a.name, areas_[i].points, E);
     record("area", a.name, E);
+    const AreaPoints& ap = areas_[i];
+    keep(out.samples, "area", a.name, ap.points, E,
+         glm::dvec2((a.hi.x - a.lo.x - 2 * ap.border) / ap.n_x, (a.hi.y - a.lo.y - 2 * ap.border) / ap.n_y));
     add(area_rules(a, areas_[i], E.direct, "direct", total_, c_.rules));
     if (total_) add(area_rules(a, areas_[i], E.total, "total", total_, c_.rules));
   }

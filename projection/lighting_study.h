@@ -23,6 +23,8 @@
 #include <string>
 #include <vector>
 
+#include <glm/vec2.hpp>
+
 #include "core/case.h"
 #include "mesh/field/tet_walker.h"
 #include "projection/gather.h"
@@ -49,6 +51,15 @@ struct LightingFrame {
   std::string label;
 };
 
+// One evaluation point of a frame with its illuminance, for the study report's plans
+// (study_report.h).
+struct PointSample {
+  std::string kind, target;          // "route" or "area"; its name
+  EvalPoint point;
+  glm::dvec2 cell{0};                // m, an area point's grid cell (0 on a route)
+  double e_direct = 0, e_total = 0;  // lx (NaN: outside the fluid / not available)
+};
+
 class LightingStudy {
 public:
   // notes: what the study leaves out and why. reference: [solver] method = "montecarlo" (no
@@ -63,6 +74,7 @@ public:
     std::string points_csv;  // lighting/points_f<NNNN>.csv
     std::vector<RuleRow> rows;
     Json record;  // per target: points, statistics of E_direct and E_total
+    std::vector<PointSample> samples;  // every point, as points_csv lists them
   };
   FrameResult evaluate(const LightingFrame& f) const;
 

@@ -18,6 +18,8 @@ public:
 
   // Where to write the file that is to end up at out_dir / rel.
   std::filesystem::path path(const std::filesystem::path& rel);
+  // The files staged so far, relative to out_dir, in the order they were asked for.
+  const std::vector<std::filesystem::path>& staged() const { return rel_; }
   // Moves every staged file into place; returns their final paths. vst::Error(Io) naming the
   // one that cannot be moved.
   std::vector<std::filesystem::path> commit();

@@ -145,6 +145,7 @@ Json metrics_json(const Case& c, const optics::BandSet& bands, const std::string
       .set("sign_criteria", criteria_json(criteria))
       .set("signs", records.signs)
       .set("lighting", records.lighting)
+      .set("report", records.report)
       .set("notes", notes)
       .set("timings", timings_json(report, setup_seconds));
 }
@@ -245,6 +246,10 @@ MetricsRecords merge_records(const Json& earlier, const MetricsRecords& now) {
   out.lighting = now.lighting;
   if (!now.lighting.find("mode"))
     if (const Json* l = earlier.find("lighting")) out.lighting = *l;
+  // The report's files stay in the folder when this run wrote none (a single camera).
+  out.report = now.report;
+  if (now.report.is_null())
+    if (const Json* r = earlier.find("report")) out.report = *r;
   return out;
 }
 

@@ -31,6 +31,7 @@ struct FrameRef {
 struct MetricsRecords {
   Json frames = Json::array(), cameras = Json::array(), sensors = Json::array(), signs = Json::array();
   Json lighting;  // the emergency-lighting study (lighting_study.h); null when none was made
+  Json report;    // the study report's files (study_report.h); null when none was written
 };
 
 Json frame_json(const FrameRef& f);

@@ -17,6 +17,7 @@
 #include "projection/gather.h"
 #include "projection/image.h"
 #include "projection/json.h"
+#include "projection/lighting_outputs.h"
 #include "projection/lighting_study.h"
 #include "projection/output_staging.h"
 #include "projection/projection_metrics.h"
@@ -196,9 +197,7 @@ struct Outputs {
   MetricsRecords records;
   std::vector<SignHistoryRow> history;
   std::vector<std::vector<Raster>> animation;  // [output] gif: per camera, per frame
-  std::vector<RuleRow> rule_rows;              // emergency-lighting rules, every frame
-  std::vector<Json> lighting_frames;           // per frame: the routes' and areas' statistics
-  std::vector<std::string> points_csv;         // lighting/points_f<NNNN>.csv written
+  LightingOutputs lighting;                    // the routes' and areas' files, the study report
   ProjectionReport& report;
 };
 
@@ -389,19 +388,13 @@ void measure_one_sensor(const Context& ctx, const FrameScene& fs, const Sensor& 
 // Step 3f: the frame's emergency-lighting study: illuminance at every route and area point
 // (direct, and total where the solution allows), the rule rows, the points' CSV.
 void judge_lighting(const Context& ctx, const FrameScene& fs, Outputs& out) {
-  const FrameRef& f = fs.frame;
   LightingFrame lf;
   lf.gather = fs.gatherer->scene();
   lf.direct = ctx.direct;
-  lf.index = f.index;
-  lf.time = f.time;
+  lf.index = fs.frame.index;
+  lf.time = fs.frame.time;
   lf.label = fs.label;
-  LightingStudy::FrameResult r = ctx.scene.lighting->evaluate(lf);
-  const std::string name = "lighting/points" + frame_tag(f.index) + ".csv";
-  write_text_atomically(out.staging.path(name), r.points_csv);
-  out.points_csv.push_back(name);
-  out.lighting_frames.push_back(std::move(r.record));
-  for (RuleRow& row : r.rows) out.rule_rows.push_back(std::move(row));
+  out.lighting.add_frame(*ctx.scene.lighting, lf, frame_tag(fs.frame.index), out.staging);
 }
 
 // Step 3 for a whole frame: every camera, then every sensor, then the routes and areas.
@@ -421,13 +414,8 @@ void project_frame(const Context& ctx, const FrameRef& f, Outputs& out) {
 void finish(const Context& ctx, Clock::time_point t_start, double setup_seconds, Outputs& out) {
   out.report.total_seconds = since(t_start);
   const Request& request = ctx.request;
-  std::vector<std::optional<double>> first_fail;
-  if (ctx.scene.lighting && !ctx.scene.lighting->empty()) {
-    first_fail = first_failures(out.rule_rows);
-    out.records.lighting = ctx.scene.lighting->record(out.lighting_frames, out.rule_rows, first_fail, out.points_csv);
-    write_text_atomically(out.staging.path("lighting/rules.csv"), rules_csv(out.rule_rows, first_fail));
-    out.report.lighting = rules_summary(out.rule_rows, first_fail);
-  }
+  const bool study = ctx.scene.lighting && !ctx.scene.lighting->empty();
+  if (study) out.records.lighting = out.lighting.finish(*ctx.scene.lighting, out.staging, out.report.lighting);
   MetricsRecords records = out.records;
   std::vector<SignHistoryRow> history = out.history;
   if (request.earlier_metrics) {
@@ -442,7 +430,6 @@ void finish(const Context& ctx, Clock::time_point t_start, double setup_seconds,
       for (const FrameRef& f : request.frames) rendered.emplace(cam.settings().name, int(f.index));
     history = merge_sign_history(*request.earlier_signs, out.history, rendered);
   }
-  const Json metrics = metrics_json(ctx.c, ctx.bands, request.solution, records, ctx.criteria, out.report, setup_seconds);
   const std::vector<CameraModel>& cameras = ctx.request.cameras;
   for (std::size_t ci = 0; ci < cameras.size() && ctx.c.output.gif; ++ci)
     if (!out.animation[ci].empty())
@@ -452,6 +439,15 @@ void finish(const Context& ctx, Clock::time_point t_start, double setup_seconds,
     write_text_atomically(out.staging.path("signs.csv"), sign_history_csv(history));
     write_text_atomically(out.staging.path("signs.svg"), sign_history_svg(history, ctx.criteria));
   }
+  // The study report last: it links every file staged before it.
+  if (study)
+    records.report = out.lighting.report(
+        {ctx.c.title, &ctx.file.mesh, ctx.scene.signs, history, out.report.notes, &out.records.lighting}, out.staging);
+  else
+    out.report.notes.push_back(std::string("study report (report/) left out: ") +
+                               (ctx.c.routes.empty() && ctx.c.areas.empty() ? "the case has no [[route]] or [[area]]"
+                                                                            : "no emergency-lighting study in this run"));
+  const Json metrics = metrics_json(ctx.c, ctx.bands, request.solution, records, ctx.criteria, out.report, setup_seconds);
   write_text_atomically(out.staging.path("metrics.json"), metrics.dump());
   out.report.files = out.staging.commit();
 }

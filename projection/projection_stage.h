@@ -10,6 +10,8 @@
 // | images/<camera>_f<NNNN>_false.png      | false-colour luminance, log scale bar (cd/m^2) |
 // | sensors/<sensor>_f<NNNN>.csv           | direct illuminance per point (sensors.h)       |
 // | sensors/<sensor>_f<NNNN>.png           | heat map, log scale bar (lx)                   |
+// | lighting/points_f<NNNN>.csv, rules.csv | routes and areas: lux per point, rules         |
+// | report/                                | the study report (study_report.h)              |
 // | metrics.json                           | everything measured (docs/projection.md)       |
 //
 // NNNN is the index of the medium frame in mesh.h5 (its time is in metrics.json and in the

@@ -3,6 +3,7 @@
 // record in metrics.json; without a solution the total is NaN and a note says so; emergency
 // mode counts only the emergency luminaires' direct light and, with mains lights in the case,
 // leaves the indirect part out instead of taking it from a solution solved with them on.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -14,6 +15,7 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
+#include "core/error.h"
 #include "projection/json.h"
 #include "projection/projection_stage.h"
 #include "tests/projection/scene_fixture.h"
@@ -201,6 +203,70 @@ TEST(LightingStudy, ASingleCameraMergeKeepsTheStudy) {
   ASSERT_NE(m.find("lighting"), nullptr);
   ASSERT_NE(m.find("lighting")->find("rules"), nullptr);
   EXPECT_EQ(m.find("lighting")->find("rules")->items()->size(), 2u * 6u + 5u);
+}
+
+// The study report (issue 18, item 5) through the stage: report/ with the plan of the frame,
+// the failure plan and the history, listed in metrics.json "report"; its rule table names the
+// route's EN 1838 failure under the 8 cd battery light (emergency mode, as above).
+TEST(LightingStudy, TheStageWritesTheStudyReport) {
+  testing::BoxScene s = room();
+  s.c.title = "report room";
+  s.c.rules.mode = RuleSettings::Mode::Emergency;
+  const fs::path out = fresh_dir("report");
+  run_projection_stage(s.c, s.file, nullptr, out, nullptr);
+  const Json m = parse_json(read(out / "metrics.json"), "metrics.json");
+  const Json* files = m.find("report") ? m.find("report")->find("files") : nullptr;
+  ASSERT_NE(files, nullptr);
+  std::vector<std::string> names;
+  for (const Json& f : *files->items()) names.push_back(*f.text());
+  EXPECT_EQ(names, (std::vector<std::string>{"report/report.md", "report/plan_f0000.svg", "report/plan_failure.svg",
+                                             "report/history.svg"}));
+  for (const std::string& n : names) EXPECT_TRUE(fs::exists(out / n)) << n;
+  const std::string md = read(out / "report/report.md");
+  EXPECT_NE(md.find("# Emergency-lighting study: report room"), std::string::npos);
+  EXPECT_NE(md.find("| route corridor | EN1838 | centre_line_min | EN 1838:2013 4.2 | direct | **FAIL** |"), std::string::npos)
+      << md;
+  EXPECT_NE(md.find("[lighting/rules.csv](../lighting/rules.csv)"), std::string::npos);
+  EXPECT_NE(md.find("[lighting/points_f0000.csv](../lighting/points_f0000.csv)"), std::string::npos);
+  EXPECT_NE(md.find("E_total is not available"), std::string::npos);  // the run's notes
+  // The plan holds the room's four walls, cut 1 m above the floor points.
+  const std::string plan = read(out / "report/plan_f0000.svg");
+  EXPECT_NE(plan.find("walls cut at z = 1 m"), std::string::npos);
+  std::size_t walls = 0;
+  for (std::size_t at = plan.find("stroke=\"#333333\""); at != std::string::npos; at = plan.find("stroke=\"#333333\"", at + 1))
+    ++walls;
+  EXPECT_EQ(walls, 4u);
+}
+
+// No route or area: no report, and a note says why.
+TEST(LightingStudy, ACaseWithoutRoutesWritesNoReport) {
+  testing::BoxScene s = room();
+  s.c.routes.clear();
+  s.c.areas.clear();
+  const fs::path out = fresh_dir("no_report");
+  const ProjectionReport rep = run_projection_stage(s.c, s.file, nullptr, out, nullptr);
+  EXPECT_FALSE(fs::exists(out / "report"));
+  bool noted = false;
+  for (const std::string& n : rep.notes)
+    noted = noted || n == "study report (report/) left out: the case has no [[route]] or [[area]]";
+  EXPECT_TRUE(noted);
+  const Json m = parse_json(read(out / "metrics.json"), "metrics.json");
+  ASSERT_NE(m.find("report"), nullptr);
+  EXPECT_TRUE(m.find("report")->is_null());
+}
+
+// A run that fails writes no report (nor anything else): the report is staged like every file.
+TEST(LightingStudy, AFailedRunLeavesNoReport) {
+  testing::BoxScene s = room();
+  s.c.cameras.push_back(testing::pinhole("a", {0.5, 1, 1.5}, {3.5, 1, 1.5}, 60, 8, 6, 1));
+  s.c.materials[0].reflectance = Rgb(0.5);
+  solver::Solution sol(3, s.file.mesh.patches.size(), s.file.mesh.num_tets(), 0, {0.0}, "zone");
+  // Finite stored radiance that overflows in the gather (as in stage_test.cpp): a Numerical error.
+  std::fill(sol.frames[0].patch_radiance.begin(), sol.frames[0].patch_radiance.end(), 1e308);
+  const fs::path out = fresh_dir("failed");
+  EXPECT_THROW(run_projection_stage(s.c, s.file, &sol, out, nullptr), Error);
+  EXPECT_FALSE(fs::exists(out / "report"));
+  EXPECT_FALSE(fs::exists(out / "metrics.json"));
 }
 
 }  // namespace

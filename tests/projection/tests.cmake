@@ -35,3 +35,7 @@ vst_test(projection_route_light_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/route_lig
          LIBS vst_test_projection_scenes vst_projection vst_solver_stage LABELS unit)
 vst_test(projection_lighting_study_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/lighting_study_test.cpp
          LIBS vst_test_projection_scenes vst_projection LABELS unit)
+# The study report (issue 18, item 5): the plan's wall slice, colour scales, report.md's rule
+# tables, the failure plan and the sign guidance layer on hand-built inputs, and staging.
+vst_test(projection_study_report_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/study_report_test.cpp
+         LIBS vst_test_projection_scenes vst_projection LABELS unit)
