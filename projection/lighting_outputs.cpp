@@ -24,12 +24,14 @@ Json LightingOutputs::finish(const LightingStudy& study, Staging& staging, std::
 
 Json LightingOutputs::report(const ReportScene& scene, Staging& staging) const {
   StudyReportInput in;
-  in.title = scene.title;
+  in.title = scene.c->title;
   in.frames = frames_;
   in.rows = rows_;
   in.first_fail = first_fail_;
   in.slice_z = plan_slice_height(frames_);
-  if (scene.mesh) in.walls = slice_boundary(*scene.mesh, in.slice_z);
+  std::vector<bool> open;
+  for (const Material& m : scene.c->materials) open.push_back(m.open);
+  if (scene.mesh) in.walls = slice_boundary(*scene.mesh, in.slice_z, open);
   for (const SignInfo& s : scene.signs) in.signs.push_back({s.name, s.centre});
   in.sign_history = scene.sign_history;
   in.notes = scene.notes;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/case.h"
 #include "mesh/tet_mesh.h"
 #include "projection/json.h"
 #include "projection/lighting_rules.h"
@@ -30,7 +31,7 @@ public:
 
   // What the report draws that the study does not hold.
   struct ReportScene {
-    std::string title;
+    const Case* c = nullptr;  // title, materials (openings are drawn apart from walls)
     const mesh::TetMesh* mesh = nullptr;
     std::vector<SignInfo> signs;
     std::vector<SignHistoryRow> sign_history;

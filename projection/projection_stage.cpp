@@ -440,13 +440,14 @@ void finish(const Context& ctx, Clock::time_point t_start, double setup_seconds,
     write_text_atomically(out.staging.path("signs.svg"), sign_history_svg(history, ctx.criteria));
   }
   // The study report last: it links every file staged before it.
-  if (study)
+  if (study) {
     records.report = out.lighting.report(
-        {ctx.c.title, &ctx.file.mesh, ctx.scene.signs, history, out.report.notes, &out.records.lighting}, out.staging);
-  else
+        {&ctx.c, &ctx.file.mesh, ctx.scene.signs, history, out.report.notes, &out.records.lighting}, out.staging);
+  } else {
     out.report.notes.push_back(std::string("study report (report/) left out: ") +
                                (ctx.c.routes.empty() && ctx.c.areas.empty() ? "the case has no [[route]] or [[area]]"
                                                                             : "no emergency-lighting study in this run"));
+  }
   const Json metrics = metrics_json(ctx.c, ctx.bands, request.solution, records, ctx.criteria, out.report, setup_seconds);
   write_text_atomically(out.staging.path("metrics.json"), metrics.dump());
   out.report.files = out.staging.commit();

@@ -51,8 +51,10 @@ private:
 
 double marker_radius(const PlanMap& m) { return std::clamp(0.08 * m.scale(), 2.0, 6.0); }
 
+// Walls solid dark grey; openings (an open material: doorways, open ends) dashed green.
 void draw_walls(Svg& svg, const PlanMap& m, const StudyReportInput& in) {
-  for (const WallSegment& w : in.walls) svg.line(m.at(w.a), m.at(w.b), {"#333333", 2, ""});
+  for (const WallSegment& w : in.walls)
+    svg.line(m.at(w.a), m.at(w.b), w.opening ? Svg::Stroke{"#1a9641", 2, "6 4"} : Svg::Stroke{"#333333", 2, ""});
 }
 
 // The route centre lines as thin polylines, named at their start; the areas named at a corner.
@@ -82,10 +84,13 @@ void draw_area_cell(Svg& svg, const PlanMap& m, const PointSample& p, const std:
 }
 
 // Sign markers: a green square with the name (and `label` beside it, e.g. when it is lost).
+// Labelled towards the plan's middle, so a sign on the right wall keeps its name off the legend.
 void draw_sign(Svg& svg, const PlanMap& m, const glm::dvec3& centre, const std::string& name, const std::string& label) {
   const glm::dvec2 c = m.at(centre);
+  const bool right_half = c.x > 0.5 * (kBorder + m.right());
   svg.rect(c - glm::dvec2(5), glm::dvec2(10), "#1a9641", {"#000000", 1, ""});
-  svg.text(c + glm::dvec2(8, -6), name + (label.empty() ? "" : " (" + label + ")"), 11);
+  svg.text(c + glm::dvec2(right_half ? -8 : 8, -8), name + (label.empty() ? "" : " (" + label + ")"), 11,
+           right_half ? "end" : "start");
 }
 
 std::string seconds(double t) { return svg_number(t) + " s"; }
@@ -97,13 +102,17 @@ std::pair<double, double> time_range(const StudyReportInput& in) {
 
 }  // namespace
 
-std::vector<WallSegment> slice_boundary(const mesh::TetMesh& mesh, double z) {
-  // Pieces per supporting line (direction angle, offset; both rounded to 1e-9), then merged
-  // where they overlap or touch along it.
-  using Key = std::pair<long long, long long>;
+std::vector<WallSegment> slice_boundary(const mesh::TetMesh& mesh, double z, const std::vector<bool>& open_material) {
+  // Pieces per supporting line (direction angle, offset; both rounded to 1e-9) and kind (wall
+  // or opening), then merged where they overlap or touch along it.
+  using Key = std::tuple<long long, long long, bool>;
   std::map<Key, std::vector<std::pair<double, double>>> pieces;
   std::map<Key, std::pair<glm::dvec2, glm::dvec2>> frame;  // per line: a point on it, its direction
-  for (const auto& f : mesh.boundary_faces) {
+  for (std::size_t b = 0; b < mesh.boundary_faces.size(); ++b) {
+    const auto& f = mesh.boundary_faces[b];
+    const int patch = b < mesh.boundary_face_patch.size() ? mesh.boundary_face_patch[b] : -1;
+    const int material = patch >= 0 && std::size_t(patch) < mesh.patches.size() ? mesh.patches[patch].material : -1;
+    const bool opening = material >= 0 && std::size_t(material) < open_material.size() && open_material[material];
     glm::dvec2 ends[2];
     int n = 0;
     for (int e = 0; e < 3 && n < 2; ++e) {
@@ -117,7 +126,7 @@ std::vector<WallSegment> slice_boundary(const mesh::TetMesh& mesh, double z) {
     glm::dvec2 d = glm::normalize(ends[1] - ends[0]);
     if (d.x < -1e-12 || (std::abs(d.x) <= 1e-12 && d.y < 0)) d = -d;
     const glm::dvec2 normal(-d.y, d.x);
-    const Key key{std::llround(std::atan2(d.y, d.x) * 1e9), std::llround(glm::dot(normal, ends[0]) * 1e9)};
+    const Key key{std::llround(std::atan2(d.y, d.x) * 1e9), std::llround(glm::dot(normal, ends[0]) * 1e9), opening};
     const auto it = frame.emplace(key, std::make_pair(ends[0], d)).first;
     const glm::dvec2 origin = it->second.first, dir = it->second.second;
     double t0 = glm::dot(ends[0] - origin, dir), t1 = glm::dot(ends[1] - origin, dir);
@@ -129,7 +138,7 @@ std::vector<WallSegment> slice_boundary(const mesh::TetMesh& mesh, double z) {
     std::sort(list.begin(), list.end());
     const auto [origin, dir] = frame[key];
     std::pair<double, double> cur = list.front();
-    auto flush = [&] { out.push_back({origin + dir * cur.first, origin + dir * cur.second}); };
+    auto flush = [&] { out.push_back({origin + dir * cur.first, origin + dir * cur.second, std::get<2>(key)}); };
     for (std::size_t i = 1; i < list.size(); ++i) {
       if (list[i].first <= cur.second + 1e-9) cur.second = std::max(cur.second, list[i].second);
       else flush(), cur = list[i];
@@ -156,7 +165,6 @@ std::vector<std::optional<double>> first_point_failures(const StudyReportInput& 
   out.resize(in.frames.front().samples.size());
   for (std::size_t i = 0; i < out.size(); ++i) {
     const PointSample& p = in.frames.front().samples[i];
-    if (p.kind == "route" && !p.point.centre) continue;
     const std::optional<double> limit = en1838_point_limit(in.rows, p);
     if (!limit) continue;
     for (const ReportFrame& f : in.frames) {
@@ -194,7 +202,7 @@ std::string plan_svg(const StudyReportInput& in, std::size_t frame) {
   svg.legend({m.right() + 30, kBorder + 40}, {18, std::max(120.0, m.bottom() - kBorder - 60)}, scale, "E direct, lx");
   svg.text({kBorder, m.bottom() + 24},
            "large dots: centre line; small: central band; cells: area points; x: below its EN 1838 minimum "
-           "(centre line 1 lx, band 0.5 lx, area its minimum); black: no value (outside the fluid); green squares: signs",
+           "(centre line 1 lx, band 0.5 lx, area its minimum); black: no value; dashed green: openings; squares: signs",
            10);
   return svg.str();
 }
@@ -216,8 +224,8 @@ std::string failure_plan_svg(const StudyReportInput& in) {
     draw_targets(svg, m, f);
     const double r = marker_radius(m);
     for (std::size_t i = 0; i < f.samples.size(); ++i)
-      if (f.samples[i].kind == "route" && f.samples[i].point.centre)
-        svg.circle(m.at(f.samples[i].point.x), r, colour(first[i]), {"#000000", 0.3, ""});
+      if (const PointSample& p = f.samples[i]; p.kind == "route")
+        svg.circle(m.at(p.point.x), p.point.centre ? r : 0.6 * r, colour(first[i]), {"#000000", 0.3, ""});
     if (in.guidance)
       for (const GuidancePoint& g : in.guidance->points)
         svg.circle(m.at(g.x), 2.2 * r, "none", {colour(g.first_unguided), 2.5, ""});
@@ -233,8 +241,8 @@ std::string failure_plan_svg(const StudyReportInput& in) {
   svg.legend({m.right() + 30, kBorder + 40}, {18, std::max(120.0, m.bottom() - kBorder - 60)}, scale,
              "first failure, s");
   svg.text({kBorder, m.bottom() + 24},
-           "dots: route centre line (EN 1838 4.2, 1 lx); cells: area (4.3 / 4.4 minimum); grey: never fails in the "
-           "frames projected",
+           "large dots: route centre line (EN 1838 4.2, 1 lx); small: central band (0.5 lx); cells: area (4.3 / 4.4 "
+           "minimum); grey: never fails in the frames projected; dashed green: openings",
            10);
   svg.text({kBorder, m.bottom() + 40},
            in.guidance ? "rings: sign guidance at the route points (eye height " + svg_number(in.guidance->eye_height) +
@@ -271,8 +279,7 @@ std::string history_svg(const StudyReportInput& in) {
     const TimeAxes axes = TimeAxes::fit(corner(i), {kPanelW, kPanelH}, t, ys);
     const auto& [kind, target, set, rule] = keys[i];
     axes.draw(svg, kind + " '" + target + "': " + set + " " + rule + " (" + pts.front()->light + ")", rule_in_lux(rule) ? "lx" : "-");
-    const glm::dvec2 a = axes.at(t.first, pts.front()->limit), b = axes.at(t.second, pts.front()->limit);
-    svg.line(a, {b.x, a.y}, {"#d7191c", 1, "5 3"});
+    axes.hline(svg, pts.front()->limit, {"#d7191c", 1, "5 3"});
     std::vector<glm::dvec2> line;
     for (const RuleRow* r : pts) line.push_back(axes.at(r->time, r->value));
     svg.polyline(line, {"#000000", 1.5, ""});

@@ -14,7 +14,7 @@
 // |                           | lowest evaluation point, route points and area cells coloured by   |
 // |                           | direct illuminance (Turbo, log scale in lx, one scale for every    |
 // |                           | frame), a cross on each point failing its EN 1838 minimum, signs   |
-// | report/plan_failure.svg   | routes' centre-line points and area cells coloured by the time     |
+// | report/plan_failure.svg   | route points and area cells coloured by the time                   |
 // |                           | they first fall below their EN 1838 minimum (direct; Heat, linear  |
 // |                           | in s from the first to the last frame; grey: never); with sign     |
 // |                           | guidance, a ring per guidance point coloured by first_unguided and |
@@ -48,12 +48,14 @@ class Staging;
 
 struct WallSegment {
   glm::dvec2 a{0}, b{0};  // m, plan coordinates (x, y)
+  bool opening = false;   // on a boundary of open material (a doorway, an open end)
 };
 
 // The boundary surface cut by the plane z = const: one segment per triangle crossing it
 // (vertices with z >= plane count as above, so a face lying in the plane or touching it along
-// an edge adds nothing twice), collinear overlapping pieces merged into one.
-std::vector<WallSegment> slice_boundary(const mesh::TetMesh& mesh, double z);
+// an edge adds nothing twice), collinear overlapping pieces of the same kind merged into one.
+// open_material[m]: whether the case's material m is an opening (by the faces' patches).
+std::vector<WallSegment> slice_boundary(const mesh::TetMesh& mesh, double z, const std::vector<bool>& open_material = {});
 
 struct ReportFrame {
   std::size_t index = 0;
@@ -118,9 +120,9 @@ std::string plan_svg(const StudyReportInput& in, std::size_t frame);
 std::string failure_plan_svg(const StudyReportInput& in);
 std::string history_svg(const StudyReportInput& in);
 // Per sample of the first frame (every frame holds the same points in the same order): the
-// earliest frame time at which a route's centre-line point or an area's cell falls below its
-// EN 1838 minimum on direct light (or has no value); nullopt: never, or a band point (not
-// judged point by point).
+// earliest frame time at which it falls below its EN 1838 minimum on direct light (centre
+// line 1 lx, central band 0.5 lx, an area's 4.3 / 4.4 minimum) or has no value; nullopt:
+// never, or no such rule in the rows.
 std::vector<std::optional<double>> first_point_failures(const StudyReportInput& in);
 // Whether a rule's value and limit are illuminances (lx: the minima and averages) rather than
 // ratios or shares (-).

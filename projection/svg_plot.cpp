@@ -172,7 +172,7 @@ std::string Svg::str() const {
 
 TimeAxes::TimeAxes(glm::dvec2 corner, glm::dvec2 size, std::pair<double, double> t, std::pair<double, double> y, bool log_y)
     : c_(corner), s_(size), t_lo_(t.first), t_hi_(t.second), y_lo_(y.first), y_hi_(y.second), log_(log_y) {
-  if (!(t_hi_ > t_lo_)) t_hi_ = t_lo_ + 1;  // a single frame: one point in the middle
+  if (!(t_hi_ > t_lo_)) t_lo_ -= 0.5, t_hi_ = t_lo_ + 1;  // a single frame: one point in the middle
   if (log_ && !(y_lo_ > 0)) y_lo_ = y_hi_ > 0 ? y_hi_ / 10 : 0.1;
   if (!(y_hi_ > y_lo_)) y_hi_ = log_ ? y_lo_ * 10 : y_lo_ + 1;
 }
@@ -184,8 +184,17 @@ TimeAxes TimeAxes::fit(glm::dvec2 corner, glm::dvec2 size, std::pair<double, dou
   if (!std::isfinite(lo)) return TimeAxes(corner, size, t, {0, 1}, false);
   const bool log = std::isfinite(pos_lo) && hi / pos_lo > 10;
   if (log) return TimeAxes(corner, size, t, {std::pow(10.0, std::floor(std::log10(pos_lo))), std::pow(10.0, std::ceil(std::log10(hi)))}, true);
-  const double pad = hi > lo ? 0.1 * (hi - lo) : std::max(std::abs(hi) * 0.1, 0.1);
-  return TimeAxes(corner, size, t, {std::min(0.0, lo), hi + pad}, false);
+  // From 0 (or below) to a whole number of round steps (1, 2 or 5 times a power of ten, four
+  // or so steps) above the largest value, so the tick labels read as round numbers.
+  const double base = std::min(0.0, lo), span = std::max(hi - base, std::max(std::abs(hi), 1e-12) * 0.1);
+  const double raw = span / 4, decade = std::pow(10.0, std::floor(std::log10(raw)));
+  const double step = raw <= decade ? decade : raw <= 2 * decade ? 2 * decade : raw <= 5 * decade ? 5 * decade : 10 * decade;
+  return TimeAxes(corner, size, t, {std::floor(base / step) * step, std::ceil(hi * 1.05 / step) * step}, false);
+}
+
+void TimeAxes::hline(Svg& svg, double y, const Svg::Stroke& s) const {
+  const glm::dvec2 a = at(t_lo_, y);
+  svg.line(a, {c_.x + s_.x, a.y}, s);
 }
 
 glm::dvec2 TimeAxes::at(double t, double y) const {
@@ -205,7 +214,10 @@ void TimeAxes::draw(Svg& svg, const std::string& title, const std::string& y_uni
   if (log_)
     for (double e = std::log10(y_lo_); e <= std::log10(y_hi_) + 1e-9; e += 1) ys.push_back(std::pow(10.0, e));
   else
-    for (int i = 0; i <= 4; ++i) ys.push_back(y_lo_ + (y_hi_ - y_lo_) * i / 4.0);
+    for (int i = 0; i <= 4; ++i) {
+      const double y = y_lo_ + (y_hi_ - y_lo_) * i / 4.0;
+      ys.push_back(std::abs(y) < 1e-12 * (y_hi_ - y_lo_) ? 0.0 : y);
+    }
   for (double y : ys) {
     const glm::dvec2 p = at(t_lo_, y);
     svg.line(p, {c_.x + s_.x, p.y}, {"#dddddd", 0.5, ""});

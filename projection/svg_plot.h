@@ -82,7 +82,8 @@ private:
 };
 
 // The axes of one time plot: a frame at corner (size), x linear in time t_lo..t_hi, y linear
-// or log over y_lo..y_hi, with tick labels and a title. The mapping clamps values outside.
+// or log over y_lo..y_hi, with tick labels and a title. The mapping clamps values outside. A
+// single time (t_lo == t_hi) sits in the middle of a one-second axis.
 class TimeAxes {
 public:
   TimeAxes(glm::dvec2 corner, glm::dvec2 size, std::pair<double, double> t, std::pair<double, double> y, bool log_y);
@@ -92,6 +93,8 @@ public:
   bool log_y() const { return log_; }
   std::pair<double, double> y_range() const { return {y_lo_, y_hi_}; }
   void draw(Svg& svg, const std::string& title, const std::string& y_unit) const;
+  // A horizontal line across the frame at y (a limit).
+  void hline(Svg& svg, double y, const Svg::Stroke& s) const;
 
 private:
   glm::dvec2 c_, s_;

@@ -55,10 +55,27 @@ TEST(StudyReport, SlicingABoxGivesItsFourWalls) {
   testing::BoxSceneOptions o;
   o.cells = {8, 4, 6};
   o.size = {4, 2, 3};
-  const testing::BoxScene s = testing::make_box_scene(o);
+  testing::BoxScene s = testing::make_box_scene(o);
   expect_four_walls(s.file.mesh, 1.1);  // between the mesh's node planes
   expect_four_walls(s.file.mesh, 1.0);  // through a node plane: edges in the plane count once
   EXPECT_TRUE(slice_boundary(s.file.mesh, 3.5).empty());
+  // The wall x = 4 made an opening: still four pieces, that one (2 m long) marked.
+  testing::BoxScene open = s;
+  Material door;
+  door.name = "door";
+  door.open = true;
+  testing::set_wall_material(open, 0, 4.0, testing::add_material(open, door));
+  std::vector<bool> is_open;
+  for (const Material& m : open.c.materials) is_open.push_back(m.open);
+  std::size_t openings = 0;
+  for (const WallSegment& w : slice_boundary(open.file.mesh, 1.1, is_open))
+    if (w.opening) {
+      ++openings;
+      EXPECT_NEAR(w.a.x, 4, 1e-9);
+      EXPECT_NEAR(glm::length(w.b - w.a), 2, 1e-9);
+    }
+  EXPECT_EQ(openings, 1u);
+  expect_four_walls(open.file.mesh, 1.1);
 }
 
 TEST(StudyReport, ColourScalesAreMonotoneAndClamp) {
