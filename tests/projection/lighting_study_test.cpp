@@ -203,6 +203,11 @@ TEST(LightingStudy, ASingleCameraMergeKeepsTheStudy) {
   ASSERT_NE(m.find("lighting"), nullptr);
   ASSERT_NE(m.find("lighting")->find("rules"), nullptr);
   EXPECT_EQ(m.find("lighting")->find("rules")->items()->size(), 2u * 6u + 5u);
+  // The earlier study report stays in the folder and in metrics.json "report".
+  EXPECT_TRUE(fs::exists(out / "report/report.md"));
+  ASSERT_NE(m.find("report"), nullptr);
+  ASSERT_NE(m.find("report")->find("files"), nullptr);
+  EXPECT_EQ(m.find("report")->find("files")->items()->size(), 4u);
 }
 
 // The study report (issue 18, item 5) through the stage: report/ with the plan of the frame,
