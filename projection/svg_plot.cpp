@@ -189,7 +189,9 @@ TimeAxes TimeAxes::fit(glm::dvec2 corner, glm::dvec2 size, std::pair<double, dou
   const double base = std::min(0.0, lo), span = std::max(hi - base, std::max(std::abs(hi), 1e-12) * 0.1);
   const double raw = span / 4, decade = std::pow(10.0, std::floor(std::log10(raw)));
   const double step = raw <= decade ? decade : raw <= 2 * decade ? 2 * decade : raw <= 5 * decade ? 5 * decade : 10 * decade;
-  return TimeAxes(corner, size, t, {std::floor(base / step) * step, std::ceil(hi * 1.05 / step) * step}, false);
+  TimeAxes axes(corner, size, t, {std::floor(base / step) * step, std::ceil(hi * 1.05 / step) * step}, false);
+  axes.y_step_ = step;
+  return axes;
 }
 
 void TimeAxes::hline(Svg& svg, double y, const Svg::Stroke& s) const {
@@ -213,11 +215,14 @@ void TimeAxes::draw(Svg& svg, const std::string& title, const std::string& y_uni
   std::vector<double> ys;
   if (log_)
     for (double e = std::log10(y_lo_); e <= std::log10(y_hi_) + 1e-9; e += 1) ys.push_back(std::pow(10.0, e));
-  else
-    for (int i = 0; i <= 4; ++i) {
-      const double y = y_lo_ + (y_hi_ - y_lo_) * i / 4.0;
-      ys.push_back(std::abs(y) < 1e-12 * (y_hi_ - y_lo_) ? 0.0 : y);
+  else {
+    // At the round step where fit() chose one (at most a dozen ticks), else at quarters.
+    const double step = y_step_ > 0 && (y_hi_ - y_lo_) / y_step_ <= 12 ? y_step_ : (y_hi_ - y_lo_) / 4;
+    for (int i = 0; y_lo_ + i * step <= y_hi_ + 1e-9 * step; ++i) {
+      const double y = y_lo_ + i * step;
+      ys.push_back(std::abs(y) < 1e-9 * step ? 0.0 : y);
     }
+  }
   for (double y : ys) {
     const glm::dvec2 p = at(t_lo_, y);
     svg.line(p, {c_.x + s_.x, p.y}, {"#dddddd", 0.5, ""});

@@ -100,6 +100,7 @@ private:
   glm::dvec2 c_, s_;
   double t_lo_, t_hi_, y_lo_, y_hi_;
   bool log_;
+  double y_step_ = 0;  // linear ticks' spacing (fit()); 0: quarters of the range
 };
 
 }  // namespace vst::projection

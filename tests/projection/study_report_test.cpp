@@ -117,6 +117,22 @@ TEST(StudyReport, ColourScalesAreMonotoneAndClamp) {
   EXPECT_DOUBLE_EQ(fit.lo(), 0.01);
 }
 
+// The history's y axis: logarithmic where the values span more than a decade, linear from 0
+// to a round number above the largest value otherwise.
+TEST(StudyReport, HistoryAxesGoLogarithmicOverDecades) {
+  const TimeAxes wide = TimeAxes::fit({0, 0}, {100, 100}, {0, 60}, {0.02, 1, 35});
+  EXPECT_TRUE(wide.log_y());
+  EXPECT_DOUBLE_EQ(wide.y_range().first, 0.01);
+  EXPECT_DOUBLE_EQ(wide.y_range().second, 100);
+  const TimeAxes narrow = TimeAxes::fit({0, 0}, {100, 100}, {0, 60}, {1.2, 0.4, 1});
+  EXPECT_FALSE(narrow.log_y());
+  EXPECT_DOUBLE_EQ(narrow.y_range().first, 0);
+  EXPECT_DOUBLE_EQ(narrow.y_range().second, 1.5);
+  // Up is up: a larger value sits higher (smaller SVG y); t maps left to right.
+  EXPECT_LT(narrow.at(0, 1.2).y, narrow.at(0, 0.4).y);
+  EXPECT_LT(narrow.at(0, 1).x, narrow.at(60, 1).x);
+}
+
 RuleRow row(const std::string& rule, const std::string& set, const std::string& target, int segment, double time,
             double value, double limit, bool pass) {
   RuleRow r;
