@@ -464,6 +464,7 @@ Case parse_case(const std::string& text, const fs::path& file, const std::vector
   each("route", [&](TableReader t) { c.routes.push_back(detail::read_route(std::move(t))); });
   each("area", [&](TableReader t) { c.areas.push_back(detail::read_area(std::move(t))); });
   if (r.has("rules")) c.rules = detail::read_rules(r.table("rules"));
+  each("sign", [&](TableReader t) { c.signs.push_back(detail::read_sign(std::move(t))); });
   r.finish();
 
   // ---- cross-checks ----------------------------------------------------------------------
@@ -515,6 +516,7 @@ Case parse_case(const std::string& text, const fs::path& file, const std::vector
     check_unique(n, w, "sensor");
   }
   detail::check_routes(c);
+  detail::check_signs(c);
   return c;
 }
 

@@ -272,7 +272,21 @@ struct RuleSettings {
   bool nfpa101 = true;     // NFPA 101 (2021) 7.9.2.1
   Mode mode = Mode::All;   // All: every light as the case states; Emergency: [[light]]s with emergency = true
   int indirect_grid = 16;  // n: n x n fixed cosine-weighted hemisphere directions per point
+  double eye_height = 1.6;  // m, > 0: eye above a route's floor points for sign guidance (route_signs.h)
   SourceLocation where;
+};
+
+// [[sign]] (issue 18): which escape routes a safety sign guides, for its legibility along them
+// without cameras (core/case_signs.cpp reads it, projection/route_signs.h judges it).
+struct Sign {
+  enum class Lighting { Internal, External };
+  std::string name;
+  std::string region;                       // a sign region: [[surface]] or "<OBST> <face>" of an [fds.rule]
+  Lighting lighting = Lighting::Internal;   // EN 1838:2013 clause 5: Z = 200 internal, 100 external
+  double height = 0;                        // m, pictogram height h; 0 = the region's smaller side
+  std::string exit;                         // guides every [[route]] with this exit ("" = none)
+  std::vector<std::string> routes;          // and these routes by name
+  SourceLocation where, region_where, exit_where, routes_where;  // the table's, and its keys' for the cross-checks
 };
 
 struct Case {
@@ -296,6 +310,7 @@ struct Case {
   std::vector<Route> routes;  // [[route]]
   std::vector<Area> areas;    // [[area]]
   RuleSettings rules;         // [rules]
+  std::vector<Sign> signs;    // [[sign]]
   // Every key the file states after -D overrides, flattened ("solver.tolerance" -> "1e-08",
   // "material.0.reflectance" -> "[0.6, 0.6, 0.58]"): what a stage's result is made from
   // (core/stage_key.h), so a later run can tell whether that result still holds.

@@ -94,6 +94,11 @@ Area read_area(TableReader r);
 RuleSettings read_rules(TableReader r);
 void check_routes(const Case& c);
 
+// [[sign]] (core/case_signs.cpp), and its checks once the whole case is read: the region is a
+// sign region (luminous or textured material), the routes and exit exist.
+Sign read_sign(TableReader r);
+void check_signs(const Case& c);
+
 // Every key the document states, flattened ("material.1.reflectance" -> "[0.6, 0.6, 0.58]"):
 // Case::stated (core/stage_key.cpp).
 std::map<std::string, std::string> stated_keys(const toml::table& root);

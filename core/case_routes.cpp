@@ -21,6 +21,7 @@
 // |           | mode             | -    | "all"        | "all" or "emergency" (then an emergency light |
 // |           |                  |      |              | must exist)                                   |
 // |           | indirect_grid    | -    | 16           | 2..256: n x n hemisphere directions           |
+// |           | eye_height       | m    | 1.6          | > 0: eye above route points ([[sign]] guidance)|
 //
 // An open area must be wider than its excluded 0.5 m border (EN 1838:2013 4.3.1) on both axes.
 #include <cmath>
@@ -115,6 +116,7 @@ RuleSettings read_rules(TableReader r) {
   }
   s.mode = r.choice("mode", "all", {"all", "emergency"}) == "all" ? RuleSettings::Mode::All : RuleSettings::Mode::Emergency;
   s.indirect_grid = int(r.integer("indirect_grid", s.indirect_grid, 2, 256));
+  s.eye_height = r.positive("eye_height", s.eye_height);
   r.finish();
   return s;
 }

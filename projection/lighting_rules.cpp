@@ -199,7 +199,8 @@ std::string rules_csv(const std::vector<RuleRow>& rows, const std::vector<std::o
        "frame\n";
   o << "# light: direct = uncollided light of the luminaires on (EN 1838 design basis), total = direct + indirect "
        "(the solution's interreflected and scattered light); of_record: the light the rule set judges\n";
-  o << "# value and limit in lx (minimum, average) or - (uniformity_max_min = E_max/E_min); margin = value/limit "
+  o << "# value and limit in lx (minimum, average) or - (uniformity_max_min = E_max/E_min; guidance = the share of centre-line points guided by a legible sign "
+       "within its viewing distance, route_signs.h); margin = value/limit "
        "(minimum, average) or limit/value (ratio), >= 1 passes; first_fail_time_s: the earliest frame it fails\n";
   o << "rule,set,clause,kind,target,exit,segment,light,of_record,frame,time_s,points,value,relation,limit,margin,pass,"
        "first_fail_time_s\n";

@@ -15,6 +15,10 @@
 // | EN1838  | high_risk | minimum            | E_min over the area            | >= max(0.1 E_task, | EN 1838:2013 4.4    |
 // |         |           |                    |                                | 15 lx)             |                     |
 // | EN1838  | high_risk | uniformity_max_min | E_max / E_min                  | <= 10              | EN 1838:2013 4.4    |
+// | EN1838  | route     | guidance           | share of centre-line points    | >= 1 (all)         | EN 1838:2013 cl. 5, |
+// |         |           |                    | guided by a legible sign       |                    | ISO 3864-1          |
+// |         |           |                    | within Z h (route_signs.h;     |                    |                     |
+// |         |           |                    | only with [[sign]]s)           |                    |                     |
 // | NFPA101 | route,    | average            | E_mean (centre line / area)    | >= 10.8 lx (1 fc)  | NFPA 101 7.9.2.1.1  |
 // |         | open area | minimum            | E_min                          | >= 1.1 lx (0.1 fc) | NFPA 101 7.9.2.1.1  |
 // |         |           | uniformity_max_min | E_max / E_min                  | <= 40              | NFPA 101 7.9.2.1.3  |

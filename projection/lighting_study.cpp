@@ -44,7 +44,9 @@ void csv_rows(std::ostringstream& o, const std::string& kind, const std::string&
 }  // namespace
 
 LightingStudy::LightingStudy(const Case& c, const mesh::TetMesh& mesh, const solver::Solution* solution, bool reference,
-                             const optics::BandSet& bands, std::vector<std::string>& notes)
+                             const optics::BandSet& bands, const SurfaceShading& surfaces,
+                             const mesh::TetWalker& walker, const std::vector<SignInfo>& signs,
+                             std::vector<std::string>& notes)
     : c_(c), bands_(bands) {
   if (c.routes.empty() && c.areas.empty()) return;
   if (!bands.photometric()) {
@@ -59,6 +61,8 @@ LightingStudy::LightingStudy(const Case& c, const mesh::TetMesh& mesh, const sol
                       "as an open area): judged as one route");
   }
   for (const Area& a : c.areas) areas_.push_back(area_points(a));
+  guidance_.emplace(c, mesh, surfaces, walker, signs, notes);
+  if (guidance_->empty()) guidance_.reset();
   bool all_on = true;
   for (const Light& l : c.lights) {
     const bool on = c.rules.mode == RuleSettings::Mode::All || l.emergency;
@@ -80,6 +84,9 @@ LightingStudy::LightingStudy(const Case& c, const mesh::TetMesh& mesh, const sol
                 : "left out: the solution was solved with every light on and [rules] mode = \"emergency\" turns the "
                   "mains lights off; E_total is not available (solve a case whose only lights are the emergency ones)";
   if (!total_) notes.push_back("emergency-lighting rules: indirect light " + indirect_ + "; rules judged on direct light");
+  if (guidance_ && emergency_lights_)
+    notes.push_back("sign guidance in emergency mode: surrounds lit by the emergency luminaires' direct light "
+                    "(stochastic shadow rays, fixed seeds)" + std::string(total_ ? " and the solution" : ""));
 }
 
 LightingStudy::FrameResult LightingStudy::evaluate(const LightingFrame& f) const {
@@ -144,6 +151,18 @@ LightingStudy::FrameResult LightingStudy::evaluate(const LightingFrame& f) const
     add(area_rules(a, areas_[i], E.direct, "direct", total_, c_.rules));
     if (total_) add(area_rules(a, areas_[i], E.total, "total", total_, c_.rules));
   }
+  if (guidance_) {
+    // The signs as the views see them, with the luminaires of the mode on (emergency: their own
+    // direct engine, no mains light in the surround) and the solution only where it holds.
+    GatherScene g = f.gather;
+    if (emergency_lights_) {
+      g.direct = scene.direct;
+      g.view_direct = nullptr;
+    }
+    if (!total_) g.solution = nullptr;
+    out.guidance = guidance_->evaluate(g, bands_, f.criteria, f.index, f.time, f.label);
+    add(guidance_->rule_rows(*out.guidance, f.index, total_ ? "total" : "direct"));
+  }
   out.points_csv = csv.str();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   out.record = Json::object()
@@ -156,7 +175,8 @@ LightingStudy::FrameResult LightingStudy::evaluate(const LightingFrame& f) const
 
 Json LightingStudy::record(const std::vector<Json>& frames, const std::vector<RuleRow>& rows,
                            const std::vector<std::optional<double>>& first_fail,
-                           const std::vector<std::string>& points_csv) const {
+                           const std::vector<std::string>& points_csv,
+                           const std::vector<GuidanceFrame>& guidance) const {
   Json sets = Json::array(), on = Json::array(), routes = Json::array(), areas = Json::array(), fr = Json::array(),
        rr = Json::array(), csvs = Json::array();
   if (c_.rules.en1838) sets.push("EN1838");
@@ -221,7 +241,8 @@ Json LightingStudy::record(const std::vector<Json>& frames, const std::vector<Ru
       .set("points_csv", csvs)
       .set("rules_csv", "lighting/rules.csv")
       .set("frames", fr)
-      .set("rules", rr);
+      .set("rules", rr)
+      .set("guidance", guidance_ ? guidance_->record(guidance) : Json(nullptr));
 }
 
 }  // namespace vst::projection

@@ -9,6 +9,9 @@
 // |                               | x, y, z (m), E_direct_lux, E_total_lux (nan: not available)  |
 // | lighting/rules.csv            | every rule row of every frame, with its first failure time   |
 // | metrics.json "lighting"       | the same rows and per-target statistics (record())           |
+// | lighting/guidance_f<NNNN>.csv | with [[sign]]s: per route centre-line point and guiding sign, |
+// |                               | what the eye sees of it (route_signs.h); metrics.json        |
+// |                               | "lighting" "guidance" and a "guidance" rule row per route     |
 //
 // Which luminaires are on: [rules] mode = "all" (every light), "emergency" (the [[light]]s with
 // emergency = true). Emitting [[surface]] regions (internally lit safety signs) stay on in
@@ -29,6 +32,8 @@
 #include "projection/json.h"
 #include "projection/lighting_rules.h"
 #include "projection/route_points.h"
+#include "projection/route_signs.h"
+#include "projection/signs.h"
 #include "projection/surfaces.h"
 #include "solver/direct/direct_light.h"
 #include "solver/direct/scene_lights.h"
@@ -44,6 +49,7 @@ struct LightingFrame {
   // engine of every light (null without sources), deterministic view_direct, solution frame.
   GatherScene gather;
   direct::DirectSettings direct;  // for an emergency-only engine
+  SignCriteria criteria;          // the sign verdicts' criteria (guidance along routes)
   std::size_t index = 0;          // medium frame
   double time = 0;                // s
   std::string label;
@@ -53,8 +59,10 @@ class LightingStudy {
 public:
   // notes: what the study leaves out and why. reference: [solver] method = "montecarlo" (no
   // stored solution to gather from).
+  // surfaces, walker, signs (find_signs): for the [[sign]] guidance along the routes.
   LightingStudy(const Case& c, const mesh::TetMesh& mesh, const solver::Solution* solution, bool reference,
-                const optics::BandSet& bands, std::vector<std::string>& notes);
+                const optics::BandSet& bands, const SurfaceShading& surfaces, const mesh::TetWalker& walker,
+                const std::vector<SignInfo>& signs, std::vector<std::string>& notes);
 
   bool empty() const { return routes_.empty() && areas_.empty(); }
   bool total_available() const { return total_; }
@@ -63,19 +71,22 @@ public:
     std::string points_csv;  // lighting/points_f<NNNN>.csv
     std::vector<RuleRow> rows;
     Json record;  // per target: points, statistics of E_direct and E_total
+    std::optional<GuidanceFrame> guidance;  // with [[sign]]s: lighting/guidance_f<NNNN>.csv and more
   };
   FrameResult evaluate(const LightingFrame& f) const;
 
   // metrics.json "lighting": settings, targets, the per-frame records and every rule row with
-  // its first failure time.
+  // its first failure time; "guidance" (null without [[sign]]s) from the frames' guidance.
   Json record(const std::vector<Json>& frames, const std::vector<RuleRow>& rows,
-              const std::vector<std::optional<double>>& first_fail, const std::vector<std::string>& points_csv) const;
+              const std::vector<std::optional<double>>& first_fail, const std::vector<std::string>& points_csv,
+              const std::vector<GuidanceFrame>& guidance = {}) const;
 
 private:
   const Case& c_;
   optics::BandSet bands_;
   std::vector<RoutePoints> routes_;
   std::vector<AreaPoints> areas_;
+  std::optional<RouteGuidance> guidance_;  // [[sign]]s guiding [[route]]s
   std::unique_ptr<direct::SceneLights> emergency_lights_;  // mode = "emergency" only
   std::vector<std::string> lights_on_;
   bool total_ = false;

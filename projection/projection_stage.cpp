@@ -158,7 +158,7 @@ struct SharedScene {
     if (!request.sensors && !c.sensors.empty()) notes.push_back("sensors left out: a single camera was asked for");
     for (const SignInfo& s : signs) tracked.push_back(s.region);
     // The routes and areas are judged with the sensors (not when a single camera was asked for).
-    if (request.sensors) lighting.emplace(c, file.mesh, solution, reference, bands, notes);
+    if (request.sensors) lighting.emplace(c, file.mesh, solution, reference, bands, surfaces, walker, signs, notes);
     if (!request.sensors && (!c.routes.empty() || !c.areas.empty()))
       notes.push_back("emergency-lighting rules left out: a single camera was asked for");
   }
@@ -199,6 +199,7 @@ struct Outputs {
   std::vector<RuleRow> rule_rows;              // emergency-lighting rules, every frame
   std::vector<Json> lighting_frames;           // per frame: the routes' and areas' statistics
   std::vector<std::string> points_csv;         // lighting/points_f<NNNN>.csv written
+  std::vector<GuidanceFrame> guidance;         // with [[sign]]s: per frame, what the routes see of them
   ProjectionReport& report;
 };
 
@@ -393,6 +394,7 @@ void judge_lighting(const Context& ctx, const FrameScene& fs, Outputs& out) {
   LightingFrame lf;
   lf.gather = fs.gatherer->scene();
   lf.direct = ctx.direct;
+  lf.criteria = ctx.criteria;
   lf.index = f.index;
   lf.time = f.time;
   lf.label = fs.label;
@@ -401,6 +403,11 @@ void judge_lighting(const Context& ctx, const FrameScene& fs, Outputs& out) {
   write_text_atomically(out.staging.path(name), r.points_csv);
   out.points_csv.push_back(name);
   out.lighting_frames.push_back(std::move(r.record));
+  if (r.guidance) {
+    write_text_atomically(out.staging.path("lighting/guidance" + frame_tag(f.index) + ".csv"), r.guidance->csv);
+    r.guidance->csv.clear();  // written; the record needs the verdicts only
+    out.guidance.push_back(std::move(*r.guidance));
+  }
   for (RuleRow& row : r.rows) out.rule_rows.push_back(std::move(row));
 }
 
@@ -424,7 +431,8 @@ void finish(const Context& ctx, Clock::time_point t_start, double setup_seconds,
   std::vector<std::optional<double>> first_fail;
   if (ctx.scene.lighting && !ctx.scene.lighting->empty()) {
     first_fail = first_failures(out.rule_rows);
-    out.records.lighting = ctx.scene.lighting->record(out.lighting_frames, out.rule_rows, first_fail, out.points_csv);
+    out.records.lighting = ctx.scene.lighting->record(out.lighting_frames, out.rule_rows, first_fail, out.points_csv,
+                                                      out.guidance);
     write_text_atomically(out.staging.path("lighting/rules.csv"), rules_csv(out.rule_rows, first_fail));
     out.report.lighting = rules_summary(out.rule_rows, first_fail);
   }

@@ -48,6 +48,23 @@ std::vector<SignInfo> find_signs(const Case& c, const SurfaceShading& surfaces, 
   return signs;
 }
 
+SignJudgement judge_sign(const SignLuminance& l, const SignCriteria& criteria) {
+  SignJudgement j;
+  j.contrast = j.internal_contrast = j.ratio = kNaN;
+  if (l.has_surround) {
+    j.contrast = ratio_or_nan(l.l_face - l.l_surround, l.l_surround);
+    if (l.l_surround == 0 && l.l_face > 0) j.contrast = std::numeric_limits<double>::infinity();
+  }
+  if (l.two_parts) {
+    j.internal_contrast = ratio_or_nan(l.l_contrast - l.l_safety, l.l_safety);
+    j.ratio = ratio_or_nan(l.l_contrast, l.l_safety);
+  }
+  j.visible = std::abs(j.contrast) >= criteria.threshold_contrast;  // false for NaN
+  const bool bright = l.l_safety >= criteria.min_safety_luminance;
+  j.legible = bright && (l.two_parts ? j.internal_contrast >= criteria.threshold_contrast : j.visible);
+  return j;
+}
+
 JinEstimate jin_estimate(const SignInfo& sign, const glm::dvec3& eye, std::int32_t eye_tet, const mesh::TetWalker& walker,
                          const direct::MediumOptics& medium, const optics::BandSet& bands, const SignCriteria& criteria) {
   JinEstimate j;
@@ -165,15 +182,14 @@ SignVerdict sign_verdict(const SignInfo& sign, const CameraModel& camera, const 
     }
   if (v.surround_pixels) v.l_surround = sum_r / static_cast<double>(v.surround_pixels);
 
-  v.contrast = v.surround_pixels ? ratio_or_nan(v.l_face - v.l_surround, v.l_surround) : kNaN;
-  if (v.surround_pixels && v.l_surround == 0 && v.l_face > 0) v.contrast = std::numeric_limits<double>::infinity();
-  if (sign.textured && n_s && n_c) {
-    v.internal_contrast = ratio_or_nan(v.l_contrast - v.l_safety, v.l_safety);
-    v.ratio = ratio_or_nan(v.l_contrast, v.l_safety);
-  }
-  v.visible = std::abs(v.contrast) >= criteria.threshold_contrast;  // false for NaN
-  const bool bright = v.l_safety >= criteria.min_safety_luminance;
-  v.legible = bright && (sign.textured && n_s && n_c ? v.internal_contrast >= criteria.threshold_contrast : v.visible);
+  SignLuminance seen{v.l_face, v.l_safety, v.l_contrast, v.l_surround, v.surround_pixels > 0,
+                     sign.textured && n_s && n_c};
+  const SignJudgement j = judge_sign(seen, criteria);
+  v.contrast = j.contrast;
+  v.internal_contrast = j.internal_contrast;
+  v.ratio = j.ratio;
+  v.visible = j.visible;
+  v.legible = j.legible;
   return v;
 }
 

@@ -83,6 +83,22 @@ struct JinEstimate {
 JinEstimate jin_estimate(const SignInfo& sign, const glm::dvec3& eye, std::int32_t eye_tet, const mesh::TetWalker& walker,
                          const direct::MediumOptics& medium, const optics::BandSet& bands, const SignCriteria& criteria);
 
+// The luminances a verdict is made from, however they were seen: pixels of a rendered image
+// (sign_verdict) or fixed sight lines from a route point (route_signs.h). NaN where not seen.
+struct SignLuminance {
+  double l_face = 0, l_safety = 0, l_contrast = 0, l_surround = 0;  // cd/m^2, as in the table above
+  bool has_surround = false;  // some of the surround was seen
+  bool two_parts = false;     // a textured sign with both its safety and its contrast colour seen
+};
+
+// The contrasts and the criteria of the table above, in one place so that the camera verdict
+// and the route verdict cannot differ in definition.
+struct SignJudgement {
+  double contrast = 0, internal_contrast = 0, ratio = 0;  // - (NaN when undefined)
+  bool visible = false, legible = false;
+};
+SignJudgement judge_sign(const SignLuminance& seen, const SignCriteria& criteria);
+
 struct SignVerdict {
   std::string sign, camera;
   bool in_view = false;

@@ -273,7 +273,7 @@ MeshFile build_mesh(const Case& c, ProgressSink* progress) {
 
 StageKey mesh_key(const Case& c) {
   StageKey key = stated_keys(c, {"title", "camera", "camera_path", "sensor", "light", "solver", "output", "projection",
-                                 "route", "area", "rules",  // issue 18: judged after the solve
+                                 "route", "area", "rules", "sign",  // issue 18: judged after the solve
                                  // the optics of soot and walls (the solver's; the mesh keeps names)
                                  "medium.albedo", "medium.asymmetry", "medium.temperature", "medium.optics",
                                  "material.*.reflectance", "material.*.luminance", "material.*.color",

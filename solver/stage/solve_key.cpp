@@ -28,7 +28,7 @@ StageKey solve_key(const Case& c, const mesh::MeshFile& m) {
   StageKey key = stated_keys(c, {"title", "mesh", "camera", "camera_path", "sensor", "output", "projection",
                                  "medium.frames", "medium.frame_step",
                                  // issue 18: what the rules judge, not what is solved (every light is on in the solve)
-                                 "route", "area", "rules", "light.*.emergency"});
+                                 "route", "area", "rules", "sign", "light.*.emergency"});
   std::vector<fs::path> files;
   for (const Light& l : c.lights)
     if (!l.file.empty()) files.push_back(l.file);

@@ -2,6 +2,7 @@
 // and every mistake refused at its file, line and column, naming the key.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "core/case.h"
@@ -40,6 +41,19 @@ void expect_case_error(const std::string& text, const std::string& key, const st
     EXPECT_EQ(e.where().file, "bad.toml");
     EXPECT_EQ(e.where().line, line) << e.what();
     EXPECT_GT(e.where().column, 0) << e.what();
+    EXPECT_NE(e.where().key.find(key), std::string::npos) << e.where().key << ": " << e.what();
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+  }
+}
+
+// The same for a case file on disk with -D overrides (the line is the override's: not checked).
+void expect_case_error_in_file(const std::filesystem::path& file, const std::vector<std::string>& overrides,
+                               const std::string& key, const std::string& needle) {
+  try {
+    load_case(file, overrides);
+    FAIL() << "accepted: " << file;
+  } catch (const Error& e) {
+    EXPECT_EQ(e.category(), ErrorCategory::CaseFile);
     EXPECT_NE(e.where().key.find(key), std::string::npos) << e.where().key << ": " << e.what();
     EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
   }
@@ -169,10 +183,116 @@ TEST(CaseRoutes, TheCorridorCasesCarryARouteAndAnArea) {
   ASSERT_EQ(c.areas.size(), 1u);
   EXPECT_EQ(c.areas[0].kind, Area::Kind::Open);
   EXPECT_EQ(c.rules.mode, RuleSettings::Mode::All);
+  ASSERT_EQ(c.signs.size(), 1u);  // the EXIT sign guides the route to the doorway
+  EXPECT_EQ(c.signs[0].region, "exit_sign_face");
+  EXPECT_EQ(c.signs[0].exit, "doorway");
   const Case e = load_case(dir / "emergency.toml");
   EXPECT_EQ(e.rules.mode, RuleSettings::Mode::Emergency);
+  EXPECT_EQ(e.signs.size(), 1u);
   ASSERT_EQ(e.lights.size(), 2u);
   EXPECT_FALSE(e.lights[0].emergency);
   EXPECT_TRUE(e.lights[1].emergency);
   for (const auto& f : e.input_files()) EXPECT_TRUE(std::filesystem::exists(f)) << f;
+}
+
+// [[sign]] (core/case_signs.cpp): which routes a sign guides; every mistake refused at its key.
+namespace {
+const std::string kSignRoom = kRoom + kRoute + R"([[route]]
+name = "side"
+points = [[1, 1, 0], [1, 3, 0]]
+exit = "door_west"
+[[material]]
+name = "exit_green"
+luminance = 200
+[[material]]
+name = "paint"
+[[surface]]
+name = "exit_face"
+min = [6, 1.5, 2.2]
+max = [6, 2.5, 2.5]
+material = "exit_green"
+[[surface]]
+name = "plain"
+min = [0, 1.5, 2.2]
+max = [0, 2.5, 2.5]
+material = "paint"
+)";
+// The line the next appended line gets.
+int next_line(const std::string& text) { return int(std::count(text.begin(), text.end(), '\n')) + 1; }
+}  // namespace
+
+TEST(CaseRoutes, SignsSayWhichRoutesTheyGuide) {
+  const Case c = parse_case(kSignRoom + R"([[sign]]
+name = "east"
+region = "exit_face"
+exit = "door_east"
+[[sign]]
+name = "east_too"
+region = "exit_face"
+lighting = "external"
+height = 0.15
+routes = ["side", "main"]
+[rules]
+eye_height = 1.7
+)",
+                            "ok.toml");
+  ASSERT_EQ(c.signs.size(), 2u);
+  EXPECT_EQ(c.signs[0].region, "exit_face");
+  EXPECT_EQ(c.signs[0].exit, "door_east");
+  EXPECT_EQ(c.signs[0].lighting, Sign::Lighting::Internal);
+  EXPECT_EQ(c.signs[0].height, 0.0);  // the region's smaller side, taken on the mesh
+  EXPECT_TRUE(c.signs[0].routes.empty());
+  EXPECT_EQ(c.signs[1].lighting, Sign::Lighting::External);
+  EXPECT_EQ(c.signs[1].height, 0.15);
+  EXPECT_EQ(c.signs[1].routes, (std::vector<std::string>{"side", "main"}));
+  EXPECT_EQ(c.rules.eye_height, 1.7);
+  EXPECT_EQ(parse_case(kSignRoom, "ok.toml").rules.eye_height, 1.6);  // default
+}
+
+TEST(CaseRoutes, BadSignsAreRefusedAtTheirKey) {
+  const std::string head = kSignRoom + "[[sign]]\nname = \"s\"\n";
+  const int at = next_line(head);  // the first key after name
+  const int table = at - 2;
+  expect_case_error(head + "region = \"nowhere\"\nexit = \"door_east\"\n", "sign[0].region", "no sign region 'nowhere'",
+                    at);
+  expect_case_error(head + "region = \"plain\"\nexit = \"door_east\"\n", "sign[0].region", "not a sign", at);
+  expect_case_error(head + "region = \"exit_face\"\nexit = \"door_north\"\n", "sign[0].exit",
+                    "no [[route]] has exit = \"door_north\"", at + 1);
+  expect_case_error(head + "region = \"exit_face\"\nroutes = [\"main\", \"back\"]\n", "sign[0].routes",
+                    "no [[route]] named 'back'", at + 1);
+  expect_case_error(head + "region = \"exit_face\"\nroutes = [\"main\", \"main\"]\n", "sign[0].routes", "named twice",
+                    at + 1);
+  expect_case_error(head + "region = \"exit_face\"\nroutes = []\n", "sign[0].routes", "non-empty", at + 1);
+  expect_case_error(head + "region = \"exit_face\"\nroutes = [3]\n", "sign[0].routes", "expected strings", at + 1);
+  expect_case_error(head + "region = \"exit_face\"\nexit = \"door_east\"\nlighting = \"neon\"\n", "sign[0].lighting",
+                    "is not one of", at + 2);
+  expect_case_error(head + "region = \"exit_face\"\nexit = \"door_east\"\nheight = 0\n", "sign[0].height",
+                    "must be > 0", at + 2);
+  expect_case_error(head + "region = \"exit_face\"\nexit = \"door_east\"\nhieght = 0.2\n", "sign[0].hieght",
+                    "unknown key", at + 2);
+  expect_case_error(head + "region = \"exit_face\"\nexit = 5\n", "sign[0].exit", "", at + 1);
+  expect_case_error(head + "region = \"exit_face\"\n", "sign[0]", "needs 'exit'", table);
+  expect_case_error(head + "exit = \"door_east\"\n", "sign[0]", "missing required key 'region'", table);
+  expect_case_error(kSignRoom + "[[sign]]\nregion = \"exit_face\"\nexit = \"door_east\"\n", "sign[0]",
+                    "missing required key 'name'", table);
+  const std::string ok = "[[sign]]\nname = \"s\"\nregion = \"exit_face\"\nexit = \"door_east\"\n";
+  expect_case_error(kSignRoom + ok + ok, "sign[1].name", "duplicate sign name", next_line(kSignRoom + ok));
+  expect_case_error(kSignRoom + "[rules]\neye_height = 0\n", "rules.eye_height", "must be > 0", next_line(kSignRoom) + 1);
+}
+
+// The office floor's EXIT sign faces name FDS rule faces ("<OBST> <face>") and the exits of its
+// routes (../shared/fds/README.md).
+TEST(CaseRoutes, TheOfficeFloorSignsGuideItsRoutes) {
+  const std::filesystem::path file = std::filesystem::path(VST_SOURCE_DIR) / "cases/office_floor/case.toml";
+  if (!std::filesystem::exists(std::filesystem::path(VST_SHARED_DIR) / "fds/office_floor/office_floor.smv"))
+    GTEST_SKIP() << "no office floor FDS run";
+  const Case c = load_case(file);
+  ASSERT_EQ(c.signs.size(), 6u);  // four signs, six lit faces
+  EXPECT_EQ(c.signs[0].region, "EXIT_SIGN_WEST +x");
+  EXPECT_EQ(c.signs[0].exit, "EXIT_WEST");
+  EXPECT_EQ(c.signs[2].routes, std::vector<std::string>{"office_S2"});
+  EXPECT_EQ(c.signs[5].region, "EXIT_SIGN_STAIR_INSIDE -y");
+  EXPECT_EQ(c.signs[5].exit, "EXIT_STAIR");
+  // An FDS rule face that is not a sign's: refused.
+  expect_case_error_in_file(file, {"sign.0.region=\"LUMINAIRE_1 -z\""}, "sign[0].region", "not a sign");
 }

@@ -14,6 +14,7 @@ BoxScene make_box_scene(const BoxSceneOptions& o) {
   d.cells = o.cells;
   d.size = o.size;
   d.node_jitter = o.node_jitter;
+  d.boxes = o.obstructions;
   s.domain = mesh::testing::make_structured_domain(d);
   s.file.mesh = s.domain.mesh;
   for (mesh::Patch& p : s.file.mesh.patches) p.material = 0;

@@ -32,6 +32,7 @@ struct BoxSceneOptions {
   double asymmetry = 0;             // -
   double gas_temperature = 293.15;  // K, grey mode emission
   double node_jitter = 0;           // interior node jitter (irregular tets)
+  std::vector<mesh::testing::Box> obstructions;  // m, solid boxes on the cell grid (walls)
 };
 
 // All walls get material 0 ("wall" unless the caller renames c.materials[0]); the case has

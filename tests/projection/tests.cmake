@@ -35,3 +35,7 @@ vst_test(projection_route_light_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/route_lig
          LIBS vst_test_projection_scenes vst_projection vst_solver_stage LABELS unit)
 vst_test(projection_lighting_study_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/lighting_study_test.cpp
          LIBS vst_test_projection_scenes vst_projection LABELS unit)
+# Sign guidance along routes without cameras (issue 18): Beer-Lambert sight lines, a hiding wall,
+# EN 1838 viewing distance, camera and route verdicts agreeing, first unguided times.
+vst_test(projection_route_signs_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/route_signs_test.cpp
+         LIBS vst_test_projection_scenes vst_projection LABELS unit)

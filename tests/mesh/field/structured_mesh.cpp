@@ -106,6 +106,17 @@ StructuredDomain make_structured_domain(const StructuredDomainOptions& o) {
       for (int j = lo.y; j < hi.y; ++j)
         for (int i = lo.x; i < hi.x; ++i) fluid[cell(i, j, k)] = 0;
   }
+  for (const Box& b : o.boxes) {
+    d.obstructions.push_back(b);
+    for (int k = 0; k < nc.z; ++k)
+      for (int j = 0; j < nc.y; ++j)
+        for (int i = 0; i < nc.x; ++i) {
+          const glm::dvec3 c(0.5 * (d.nodes[0][i] + d.nodes[0][i + 1]), 0.5 * (d.nodes[1][j] + d.nodes[1][j + 1]),
+                             0.5 * (d.nodes[2][k] + d.nodes[2][k + 1]));
+          if (c.x > b.lo.x && c.x < b.hi.x && c.y > b.lo.y && c.y < b.hi.y && c.z > b.lo.z && c.z < b.hi.z)
+            fluid[cell(i, j, k)] = 0;
+        }
+  }
   if (std::count(fluid.begin(), fluid.end(), 1) == 0) throw std::logic_error("structured mesh: no fluid cell");
 
   // Nodes used by fluid cells become points; interior ones (all 8 cells around them fluid)

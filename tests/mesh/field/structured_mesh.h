@@ -25,6 +25,7 @@ struct StructuredDomainOptions {
   glm::dvec3 size{1, 1, 1};    // enclosure extent, m
   double width_variation = 0;  // s: each cell width drawn in [1 - s, 1 + s] x the mean
   int obstructions = 0;        // random boxes of whole cells removed from the fluid
+  std::vector<Box> boxes;      // and these boxes: the cells whose centres they hold are removed
   double node_jitter = 0;      // interior nodes moved by up to this fraction of adjacent widths
   std::uint64_t seed = 1;
 };
