@@ -281,6 +281,47 @@ TEST(RouteSigns, StageRecordsWhenEachPointLosesItsGuidance) {
   EXPECT_EQ(rows, 3u);
 }
 
+// [rules] mode = "emergency" with a mains light in the case: the sight lines see the walls lit by
+// the emergency luminaire alone (darker surround), the self-luminous face unchanged.
+TEST(RouteSigns, EmergencyModeSeesTheEmergencyLuminairesOnly) {
+  testing::BoxScene s = corridor(-1);
+  s.c.materials[0].reflectance = Rgb(0.5);
+  Light mains;
+  mains.name = "mains";
+  mains.position = {3, 0.5, 1.9};
+  mains.intensity = 50;
+  Light battery = mains;
+  battery.name = "battery";
+  battery.position = {5, 0.5, 1.9};
+  battery.intensity = 5;
+  battery.emergency = true;
+  s.c.lights = {mains, battery};
+  auto surround = [&](RuleSettings::Mode mode, const std::string& dir) {
+    s.c.rules.mode = mode;
+    const auto out = testing::fresh_dir("vst_route_signs_test", dir);
+    run_projection_stage(s.c, s.file, nullptr, out, nullptr);
+    std::istringstream csv(testing::read_text(out / "lighting/guidance_f0000.csv"));
+    std::vector<double> l;
+    for (std::string line; std::getline(csv, line);) {
+      if (line.rfind("corridor,", 0) != 0) continue;
+      std::vector<std::string> f;
+      std::stringstream ls(line);
+      for (std::string x; std::getline(ls, x, ',');) f.push_back(x);
+      EXPECT_NEAR(std::stod(f[9]), kL, 1e-9 * kL);  // L_face: the sign's own light
+      l.push_back(std::stod(f[12]));                  // L_surround
+    }
+    return l;
+  };
+  const std::vector<double> all = surround(RuleSettings::Mode::All, "all");
+  const std::vector<double> emergency = surround(RuleSettings::Mode::Emergency, "emergency");
+  ASSERT_EQ(all.size(), 5u);
+  ASSERT_EQ(emergency.size(), 5u);
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    EXPECT_GT(emergency[i], 0.0);
+    EXPECT_LT(emergency[i], all[i]);
+  }
+}
+
 // Without a [[sign]], sign regions and routes keep the camera verdicts alone, and a note says why.
 TEST(RouteSigns, WithoutSignTablesGuidanceIsLeftOutWithANote) {
   testing::BoxScene s = corridor(-1);
