@@ -11,6 +11,11 @@ void LightingOutputs::add_frame(const LightingStudy& study, const LightingFrame&
   write_text_atomically(staging.path(name), r.points_csv);
   points_csv_.push_back(name);
   frame_records_.push_back(std::move(r.record));
+  if (r.guidance) {
+    write_text_atomically(staging.path("lighting/guidance" + tag + ".csv"), r.guidance->csv);
+    r.guidance->csv.clear();  // written; the record needs the verdicts only
+    guidance_.push_back(std::move(*r.guidance));
+  }
   for (RuleRow& row : r.rows) rows_.push_back(std::move(row));
   frames_.push_back({f.index, f.time, std::move(r.samples)});
 }
@@ -19,7 +24,7 @@ Json LightingOutputs::finish(const LightingStudy& study, Staging& staging, std::
   first_fail_ = first_failures(rows_);
   write_text_atomically(staging.path("lighting/rules.csv"), rules_csv(rows_, first_fail_));
   summary = rules_summary(rows_, first_fail_);
-  return study.record(frame_records_, rows_, first_fail_, points_csv_);
+  return study.record(frame_records_, rows_, first_fail_, points_csv_, guidance_);
 }
 
 Json LightingOutputs::report(const ReportScene& scene, Staging& staging) const {

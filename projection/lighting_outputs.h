@@ -22,7 +22,8 @@ namespace vst::projection {
 
 class LightingOutputs {
 public:
-  // One frame: the study's points and rules; lighting/points_f<NNNN>.csv staged (tag: _f<NNNN>).
+  // One frame: the study's points and rules; lighting/points_f<NNNN>.csv staged (tag: _f<NNNN>),
+  // and lighting/guidance_f<NNNN>.csv with [[sign]]s.
   void add_frame(const LightingStudy& study, const LightingFrame& f, const std::string& tag, Staging& staging);
 
   // After the last frame: lighting/rules.csv staged, the first failure of every rule; returns
@@ -48,6 +49,7 @@ private:
   std::vector<Json> frame_records_;              // per frame: the targets' statistics
   std::vector<std::string> points_csv_;          // lighting/points_f<NNNN>.csv staged
   std::vector<ReportFrame> frames_;              // per frame: every point with its illuminance
+  std::vector<GuidanceFrame> guidance_;          // with [[sign]]s: per frame, what the routes see of them
 };
 
 }  // namespace vst::projection

@@ -159,7 +159,7 @@ struct SharedScene {
     if (!request.sensors && !c.sensors.empty()) notes.push_back("sensors left out: a single camera was asked for");
     for (const SignInfo& s : signs) tracked.push_back(s.region);
     // The routes and areas are judged with the sensors (not when a single camera was asked for).
-    if (request.sensors) lighting.emplace(c, file.mesh, solution, reference, bands, notes);
+    if (request.sensors) lighting.emplace(c, file.mesh, solution, reference, bands, surfaces, walker, signs, notes);
     if (!request.sensors && (!c.routes.empty() || !c.areas.empty()))
       notes.push_back("emergency-lighting rules left out: a single camera was asked for");
   }
@@ -391,6 +391,7 @@ void judge_lighting(const Context& ctx, const FrameScene& fs, Outputs& out) {
   LightingFrame lf;
   lf.gather = fs.gatherer->scene();
   lf.direct = ctx.direct;
+  lf.criteria = ctx.criteria;
   lf.index = fs.frame.index;
   lf.time = fs.frame.time;
   lf.label = fs.label;

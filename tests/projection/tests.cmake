@@ -39,3 +39,7 @@ vst_test(projection_lighting_study_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/lighti
 # tables, the failure plan and the sign guidance layer on hand-built inputs, and staging.
 vst_test(projection_study_report_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/study_report_test.cpp
          LIBS vst_test_projection_scenes vst_projection LABELS unit)
+# Sign guidance along routes without cameras (issue 18): Beer-Lambert sight lines, a hiding wall,
+# EN 1838 viewing distance, camera and route verdicts agreeing, first unguided times.
+vst_test(projection_route_signs_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/route_signs_test.cpp
+         LIBS vst_test_projection_scenes vst_projection LABELS unit)
