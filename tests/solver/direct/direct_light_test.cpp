@@ -197,28 +197,16 @@ namespace {
 // Siegel & Howell (Thermal Radiation Heat Transfer, view factor catalogue; Howell's C-11):
 // differential element parallel to a rectangle a x b at distance c, on the normal through one
 // corner: F = 1/(2 pi) [A/sqrt(1+A^2) atan(B/sqrt(1+A^2)) + B/sqrt(1+B^2) atan(A/sqrt(1+B^2))].
-double corner_view_factor(double a, double b, double c) {
-  const double A = a / c, B = b / c, sa = std::sqrt(1 + A * A), sb = std::sqrt(1 + B * B);
-  return (A / sa * std::atan(B / sa) + B / sb * std::atan(A / sb)) / (2 * std::numbers::pi);
-}
 }  // namespace
 
 TEST(DirectIrradiance, EmittingRectangleMatchesViewFactorAndConverges) {
   Room room(false);
   const optics::BandSet grey = optics::BandSet::grey();
-  SurfaceRegion region;
-  region.name = "panel";
-  region.lo = {1.5, 1.7, 3.0};
-  region.hi = {2.5, 2.2, 3.0};
-  Material mat;
-  mat.name = "panel";
-  mat.luminance = 800.0;
-  SceneLights lights;
-  lights.add(lights::make_surface_emitter(region, mat, {0, 0, -1}, grey));
+  const SceneLights lights = direct::testing::panel_lights({1.5, 1.7, 3.0}, {2.5, 2.2, 3.0}, 800.0, {0, 0, -1}, grey);
   const MediumOptics vacuum = MediumOptics::vacuum(1);
   const double h = 2.2;
   const glm::dvec3 p(2.0, 1.95, 3.0 - h);
-  const double exact = std::numbers::pi * 800.0 * 4 * corner_view_factor(0.5, 0.25, h);
+  const double exact = std::numbers::pi * 800.0 * 4 * direct::testing::corner_view_factor(0.5, 0.25, h);
   double previous = 1e300;
   for (int n : {16, 64, 256, 1024}) {
     DirectSettings s;
@@ -243,18 +231,10 @@ TEST(DirectIrradiance, EmittingRectangleRefinesNearAReceiver) {
   // L A_c / r^2 = 4.9 L); the refined cells stay within 1 %.
   Room room(false);
   const optics::BandSet grey = optics::BandSet::grey();
-  SurfaceRegion region;
-  region.name = "panel";
-  region.lo = {1.5, 1.7, 3.0};
-  region.hi = {2.5, 2.2, 3.0};
-  Material mat;
-  mat.name = "panel";
-  mat.luminance = 800.0;
-  SceneLights lights;
-  lights.add(lights::make_surface_emitter(region, mat, {0, 0, -1}, grey));
+  const SceneLights lights = direct::testing::panel_lights({1.5, 1.7, 3.0}, {2.5, 2.2, 3.0}, 800.0, {0, 0, -1}, grey);
   const MediumOptics vacuum = MediumOptics::vacuum(1);
   const double h = 0.02;
-  const double exact = std::numbers::pi * 800.0 * 4 * corner_view_factor(0.5, 0.25, h);
+  const double exact = std::numbers::pi * 800.0 * 4 * direct::testing::corner_view_factor(0.5, 0.25, h);
   const DirectLight direct(*room.walker, vacuum, lights, DirectSettings{});
   const double e = direct.irradiance(ScenePoint{glm::dvec3(2.0, 1.95, 3.0 - h), -1, -1}, {0, 0, 1}, 0)[0];
   EXPECT_NEAR(e / exact, 1.0, 1e-2);

@@ -12,7 +12,6 @@
 
 #include "mesh/field/tet_walker.h"
 #include "solver/direct/direct_light.h"
-#include "solver/lights/make_light.h"
 #include "tests/solver/direct/scenes.h"
 
 namespace vst::direct {
@@ -21,14 +20,6 @@ namespace {
 using direct::testing::box_mesh;
 constexpr double kPi = std::numbers::pi;
 
-// Differential area to a parallel rectangle a x b over its corner at height c (Siegel &
-// Howell, view factor catalogue B-3).
-double corner_view_factor(double a, double b, double c) {
-  const double A = a / c, B = b / c;
-  return 1.0 / (2 * kPi) *
-      (A / std::sqrt(1 + A * A) * std::atan(B / std::sqrt(1 + A * A)) +
-       B / std::sqrt(1 + B * B) * std::atan(A / std::sqrt(1 + B * B)));
-}
 
 // Rectangle 1 (width w normal to the common edge, length l) to the perpendicular rectangle 2
 // (height h) sharing that edge (Siegel & Howell, catalogue C-14; Hottel 1931).
@@ -44,7 +35,7 @@ TEST(ProjectedSolidAngle, ParallelRectangleIsPiTimesTheViewFactor) {
   // Four corner rectangles 0.5 x 0.25 at height 2.2 about the foot point.
   const glm::dvec3 c(0, 0, 0), n(0, 0, 1);
   const glm::dvec3 square[4] = {{-0.5, -0.25, 2.2}, {0.5, -0.25, 2.2}, {0.5, 0.25, 2.2}, {-0.5, 0.25, 2.2}};
-  EXPECT_NEAR(projected_solid_angle(c, n, square), kPi * 4 * corner_view_factor(0.5, 0.25, 2.2), 1e-14);
+  EXPECT_NEAR(projected_solid_angle(c, n, square), kPi * 4 * direct::testing::corner_view_factor(0.5, 0.25, 2.2), 1e-14);
   // The winding does not matter.
   const glm::dvec3 reversed[4] = {square[3], square[2], square[1], square[0]};
   EXPECT_NEAR(projected_solid_angle(c, n, reversed), projected_solid_angle(c, n, square), 1e-15);
@@ -136,15 +127,7 @@ TEST(AreaPatchFlux, PerpendicularWallGetsTheAnalyticViewFactorAndTheRoomTheWhole
   // pi L A F_12 (common edge l = 1, panel width w = 0.5, wall height h = 1), the room all of it.
   const BoxRoom room({8, 4, 4}, {2, 1, 1});
   const optics::BandSet grey = optics::BandSet::grey();
-  SurfaceRegion region;
-  region.name = "panel";
-  region.lo = {0.0, 0.0, 1.0};
-  region.hi = {0.5, 1.0, 1.0};
-  Material mat;
-  mat.name = "panel";
-  mat.luminance = 100.0;
-  SceneLights lights;
-  lights.add(lights::make_surface_emitter(region, mat, {0, 0, -1}, grey));
+  const SceneLights lights = direct::testing::panel_lights({0.0, 0.0, 1.0}, {0.5, 1.0, 1.0}, 100.0, {0, 0, -1}, grey);
   const MediumOptics vacuum = MediumOptics::vacuum(1);
   const double emitted = lights.luminous_flux();
   const double exact_wall = emitted * perpendicular_view_factor(0.5, 1.0, 1.0);
@@ -164,16 +147,9 @@ TEST(AreaPatchFlux, ObstructionShadowsKeepTheBalanceAndThreadsChangeNothing) {
   // within 1e-3 in clear air, and bit-identical results for 1 and 2 threads.
   const BoxRoom room({8, 8, 6}, {4, 4, 3}, {{{1.5, 1.5, 0.0}, {2.5, 2.5, 1.5}}});
   const optics::BandSet rgb = optics::BandSet::rgb();
-  SurfaceRegion region;
-  region.name = "sign";
-  region.lo = {1.0, 1.8, 3.0};
-  region.hi = {2.0, 2.3, 3.0};
-  Material mat;
-  mat.name = "sign";
-  mat.luminance = 200.0;
-  mat.texture = std::string(VST_SHARED_DIR) + "/assets/exit_sign.png";
-  SceneLights lights;
-  lights.add(lights::make_surface_emitter(region, mat, {0, 0, -1}, rgb));
+  const double luminance = 200.0;
+  const SceneLights lights = direct::testing::panel_lights({1.0, 1.8, 3.0}, {2.0, 2.3, 3.0}, luminance, {0, 0, -1}, rgb,
+                                                   std::string(VST_SHARED_DIR) + "/assets/exit_sign.png");
   const MediumOptics vacuum = MediumOptics::vacuum(rgb.size());
   const DirectLight direct(*room.walker, vacuum, lights);
   auto received = [&](const PatchDirect& d) {
@@ -201,7 +177,7 @@ TEST(AreaPatchFlux, ObstructionShadowsKeepTheBalanceAndThreadsChangeNothing) {
     const mesh::WalkResult r = room.walker->walk(e.origin + 1e-7 * e.direction, e.direction);
     ASSERT_EQ(r.end, mesh::WalkEnd::Boundary);
     photon[std::size_t(room.mesh.boundary_face_patch[std::size_t(r.exit_face)])] +=
-        rgb.luminance(e.value) / mat.luminance * light.luminous_flux() / n;
+        rgb.luminance(e.value) / luminance * light.luminous_flux() / n;
   }
   int compared = 0;
   for (std::size_t p = 0; p < room.mesh.patches.size(); ++p) {
@@ -222,17 +198,9 @@ TEST(AreaTetFluence, AbsorbingRoomBalancesWallsAndGas) {
   // emitted flux.
   const BoxRoom room({8, 4, 4}, {2, 1, 1});
   const optics::BandSet grey = optics::BandSet::grey();
-  SurfaceRegion region;
-  region.name = "panel";
-  region.lo = {0.0, 0.0, 1.0};
-  region.hi = {0.5, 1.0, 1.0};
-  Material mat;
-  mat.name = "panel";
-  mat.luminance = 100.0;
-  SceneLights lights;
-  lights.add(lights::make_surface_emitter(region, mat, {0, 0, -1}, grey));
+  const SceneLights lights = direct::testing::panel_lights({0.0, 0.0, 1.0}, {0.5, 1.0, 1.0}, 100.0, {0, 0, -1}, grey);
   const double kappa = 0.8;
-  const MediumOptics gas = testing::grey_medium(room.mesh.num_tets(), kappa, 0.0);
+  const MediumOptics gas = direct::testing::grey_medium(room.mesh.num_tets(), kappa, 0.0);
   const DirectLight direct(*room.walker, gas, lights);
   double walls = 0;
   room.flux(direct.patch_irradiance(), {0, 0, 1}, &walls);

@@ -1,8 +1,11 @@
 #include "tests/solver/direct/scenes.h"
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 #include <stdexcept>
 
+#include "solver/lights/make_light.h"
 #include "solver/optics/phase.h"
 
 namespace vst::direct::testing {
@@ -78,6 +81,26 @@ std::vector<PathSegment> walk_path(const mesh::TetWalker& walker, const glm::dve
     return true;
   });
   return path;
+}
+
+SceneLights panel_lights(const glm::dvec3& lo, const glm::dvec3& hi, double luminance, const glm::dvec3& normal,
+                         const optics::BandSet& bands, const std::string& texture) {
+  SurfaceRegion region;
+  region.name = "panel";
+  region.lo = lo;
+  region.hi = hi;
+  Material mat;
+  mat.name = "panel";
+  mat.luminance = luminance;
+  mat.texture = texture;
+  SceneLights lights;
+  lights.add(lights::make_surface_emitter(region, mat, normal, bands));
+  return lights;
+}
+
+double corner_view_factor(double a, double b, double c) {
+  const double A = a / c, B = b / c, sa = std::sqrt(1 + A * A), sb = std::sqrt(1 + B * B);
+  return (A / sa * std::atan(B / sa) + B / sb * std::atan(A / sb)) / (2 * std::numbers::pi);
 }
 
 }  // namespace vst::direct::testing
