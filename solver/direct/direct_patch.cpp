@@ -42,7 +42,7 @@ namespace vst::direct {
 namespace {
 
 constexpr double kPatchRatio = 0.25;  // refine a cell wider than 0.25 x its distance to the face
-constexpr int kMaxCellDepth = 5;
+constexpr int kMaxFaceCellDepth = 5;  // refinement levels against a face (points: 6)
 constexpr int kMaxFaceSplits = 1;
 constexpr double kGrazing = 1e-3;
 constexpr int kBisections = 10;  // a shadow crossing to 1e-3 of the piece's edge  // rad: a corner this close to the emitter's plane
@@ -312,7 +312,7 @@ void DirectLight::area_patch_flux(std::size_t l, std::vector<double>& face_flux)
         const EmitterCell cell = stack.back();
         stack.pop_back();
         if (!facing(cell)) continue;
-        if (cell.depth < kMaxCellDepth &&
+        if (cell.depth < kMaxFaceCellDepth &&
             cell.diameter() > kPatchRatio * point_triangle_distance(cell.centre(), p[0], p[1], p[2])) {
           for (const EmitterCell& child : cells.split(cell)) stack.push_back(child);
           continue;

@@ -61,15 +61,9 @@ public:
   // Where a cell's walks start: its centre 1e-6 m in front of the emitter (inside the fluid).
   glm::dvec3 walk_start(const EmitterCell& c) const;
 
-  // Calls leaf(cell) for the cells that stand for the emitter as seen from a receiver: each cell
-  // is refined while diameter > ratio * distance(receiver) and depth < max_depth. distance is
-  // a callable cell -> m (to a point, or to a triangle).
-  template <class Distance, class Leaf>
-  void visit(double ratio, int max_depth, const Distance& distance, const Leaf& leaf) const {
-    for (const EmitterCell& c : cells_) visit_cell(c, ratio, max_depth, distance, leaf);
-  }
-
-  // The same for one cell (and its descendants).
+  // Calls leaf(cell) for the cells that stand for c as seen from a receiver: c is refined while
+  // diameter > ratio * distance(receiver) and depth < max_depth. distance is a callable
+  // cell -> m (to a point, or to a triangle).
   template <class Distance, class Leaf>
   void visit_cell(const EmitterCell& c, double ratio, int max_depth, const Distance& distance, const Leaf& leaf) const {
     if (c.depth < max_depth && c.diameter() > ratio * distance(c)) {
