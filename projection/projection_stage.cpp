@@ -226,7 +226,8 @@ struct FrameScene {
                                                       direct::FarScatterSettings{ctx.c.projection.far_size_ratio, ctx.c.projection.far_tolerance}});
       scene.view_direct = &*view_direct;
       note = label + ": light depth for " + std::to_string(depth->nodes().size()) + " light nodes x " +
-          std::to_string(depth->num_vertices()) + " vertices in " + std::to_string(depth->seconds()) + " s";
+          std::to_string(depth->num_vertices()) + " vertices, " + std::to_string(depth->shadow_tets()) +
+          " shadow planes, in " + std::to_string(depth->seconds()) + " s";
       // What each far field took over from the per-view node loops, or why it is off.
       auto describe = [](const direct::FarField& far, const std::string& what, const std::string& element) {
         if (far.empty()) return "; " + what + " far field off (" + far.off_reason() + "): every node exact per view";
@@ -407,6 +408,9 @@ void project_frame(const Context& ctx, const FrameRef& f, Outputs& out) {
   if (ctx.request.sensors)
     for (const Sensor& s : ctx.c.sensors) measure_one_sensor(ctx, fs, s, out);
   if (ctx.scene.lighting && !ctx.scene.lighting->empty()) judge_lighting(ctx, fs, out);
+  if (fs.view_direct)
+    out.report.notes.push_back(fs.label + ": " + std::to_string(fs.view_direct->exact_walks()) +
+                               " exact shadow walks for wall points where no shadow plane fits");
 }
 
 // Step 4: the run's own files (GIF animations, sign history, metrics.json), then every staged

@@ -133,15 +133,19 @@ LightDepth::LightDepth(const mesh::TetWalker& walker, const MediumOptics& medium
 
   // Step 2: the shadow plane of every (scatter node, tet) whose vertices disagree.
   tets_ = mesh.num_tets();
+  // Wall shading needs planes only in the tets that own a wall face.
+  std::vector<char> wall_tet(tets_, 0);
+  for (const std::int32_t t : mesh.boundary_face_tet) wall_tet[std::size_t(t)] = 1;
   for (std::size_t ni = 0; ni < nodes_.size(); ++ni) {
-    if (!nodes_[ni].for_scatter || nodes_[ni].tet < 0) continue;
+    if (nodes_[ni].tet < 0) continue;
     for (std::size_t t = 0; t < tets_; ++t) {
+      if (!nodes_[ni].for_scatter && !wall_tet[t]) continue;
       int blocked_count = 0;
       for (std::int32_t v : mesh.tets[t]) blocked_count += blocked(ni, v) ? 1 : 0;
       if (blocked_count > 0 && blocked_count < 4) plane_keys_.push_back(std::uint64_t(ni) * tets_ + t);
     }
   }
-  plane_normals_.assign(plane_keys_.size() * 3, 0.0);
+  plane_normals_.assign(plane_keys_.size() * kPlaneDoubles, 0.0);
   const long np = long(plane_keys_.size());
   std::uint64_t plane_walks = 0;
 #pragma omp parallel for schedule(dynamic, 4) reduction(+ : plane_walks)
@@ -193,9 +197,15 @@ LightDepth::LightDepth(const mesh::TetWalker& walker, const MediumOptics& medium
     double score = 0;
     for (std::int32_t v : tv) score += (blocked(ni, v) ? -1.0 : 1.0) * glm::dot(n, mesh.points[std::size_t(v)] - node.position);
     if (score < 0) n = -n;
-    plane_normals_[std::size_t(i) * 3 + 0] = n.x;
-    plane_normals_[std::size_t(i) * 3 + 1] = n.y;
-    plane_normals_[std::size_t(i) * 3 + 2] = n.z;
+    // How far the crossings lie off the plane, as the sine of the angle seen from the node:
+    // ~1e-6 (the bisection's resolution) where one straight obstruction edge casts the shadow.
+    double misfit = 0;
+    for (int a = 0; a < nu; ++a) misfit = std::max(misfit, std::abs(glm::dot(n, u[a])) / std::max(glm::length(u[a]), 1e-300));
+    double* out = &plane_normals_[std::size_t(i) * kPlaneDoubles];
+    out[0] = n.x;
+    out[1] = n.y;
+    out[2] = n.z;
+    out[3] = misfit;
   }
   walks_ += plane_walks;
   seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -210,7 +220,7 @@ const double* LightDepth::shadow_plane(std::size_t node, std::int32_t tet) const
   const std::uint64_t key = std::uint64_t(node) * tets_ + std::uint64_t(tet);
   const auto it = std::lower_bound(plane_keys_.begin(), plane_keys_.end(), key);
   if (it == plane_keys_.end() || *it != key) return nullptr;
-  return &plane_normals_[std::size_t(it - plane_keys_.begin()) * 3];
+  return &plane_normals_[std::size_t(it - plane_keys_.begin()) * kPlaneDoubles];
 }
 
 }  // namespace vst::direct

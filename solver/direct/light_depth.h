@@ -34,8 +34,9 @@
 // side in the smoke stays as sharp as the plane, with no walk per view sample. Exact where one
 // obstruction edge casts the shadow through the tet; where two shadow planes meet inside one
 // tet (the shadow of an obstruction's corner), one plane stands for both. Wall shading
-// (surface nodes) keeps exact walks in mixed tets: a shadow on a wall stays exact
-// (view_direct.h).
+// (surface nodes) uses a tet's plane only where it fits every crossing (misfit below 1e-4:
+// one straight edge casts the shadow, so the plane is the shadow's surface); elsewhere (a
+// shadow's corner) it takes an exact walk, so a shadow on a wall stays exact (view_direct.h).
 #include <cstdint>
 #include <vector>
 
@@ -83,9 +84,11 @@ public:
   double seconds() const { return seconds_; }
   std::uint64_t walks() const { return walks_; }
 
-  // The shadow plane of (scatter node, tet) where the tet's vertices disagree on visibility, or
-  // nullptr: its unit normal n (3 doubles); the plane passes through the node, and points with
-  // n . (x - node) > 0 see it.
+  // The shadow plane of (node, tet) where the tet's vertices disagree on visibility (every tet
+  // for a scatter node, the tets owning a wall face for a surface node), or nullptr: its unit
+  // normal n (doubles 0-2; the plane passes through the node, and points with n . (x - node) > 0
+  // see it) and its misfit (double 3: the largest sine, seen from the node, between the plane
+  // and a shadow crossing; ~1e-6 where one straight edge casts the shadow).
   const double* shadow_plane(std::size_t node, std::int32_t tet) const;
   std::size_t shadow_tets() const { return plane_keys_.size(); }
 
@@ -96,7 +99,8 @@ private:
   std::size_t vertices_ = 0;
   double seconds_ = 0;
   std::uint64_t walks_ = 0;
-  // Shadow planes: sorted keys node * tets + tet, their normals at plane_normals_[3 i].
+  // Shadow planes: sorted keys node * tets + tet, normal and misfit at plane_normals_[4 i].
+  static constexpr std::size_t kPlaneDoubles = 4;
   std::size_t tets_ = 0;
   std::vector<std::uint64_t> plane_keys_;
   std::vector<double> plane_normals_;

@@ -18,6 +18,15 @@ namespace {
 
 constexpr double kWeightFloor = 1e-12;  // barycentric weight below which a vertex does not count
 constexpr double kIsotropicPhase = 0.25 / std::numbers::pi;  // 1/sr
+// A wall point in a mixed tet trusts the tet's shadow plane where every shadow crossing lies
+// within this sine of it (light_depth.h); the bisection alone leaves ~1e-6.
+constexpr double kWallPlaneMisfit = 1e-4;
+// Largest curvature c of the optical depth over a one-point segment (step A below): the
+// terms dropped from the transmittance integral are c^2 / 10 and c D^2 / 90 (D: the depth
+// change over the segment), so |c| <= 3e-2 and |c| D^2 <= 9e-3 keep each under 1e-4 of the
+// segment's light. (|c| <= 1e-3 sent 14 % of the lamp's segments on cases/corridor to
+// Gauss-Legendre panels, for no change above 1e-5 in its image.)
+constexpr double kSmoothCurvature = 3e-2, kSmoothCurvatureDepth = 9e-3;
 
 // atan(x) for x >= 0: the odd Taylor series through x^13 below 0.1 (remainder x^15/15 < 7e-17
 // relative to x: as exact as libm), libm above. Most segments subtend under 0.1 rad.
@@ -89,10 +98,34 @@ bool ViewDirect::light_transmittance(std::size_t n, const ScenePoint& x, const d
     }
   if (used == 0 || blocked == used) return false;
   if (blocked > 0) {
-    // Mixed visibility: a shadow edge crosses this tet, so the exact walk draws it.
-    exact_walks_.fetch_add(1, std::memory_order_relaxed);
-    const BandSpectrum t = transmittance_.along(x, wi, r);
-    for (int b = 0; b < nb; ++b) T[b] = t[b];
+    // Mixed visibility: a shadow edge crosses this tet. Where the frame's shadow plane fits
+    // the shadow (one straight edge casts it) the side of the plane decides, and g comes from
+    // the seen vertices; otherwise (a shadow's corner) the exact walk draws it.
+    const double* plane = depth_.shadow_plane(n, x.tet);
+    if (!plane || !(plane[3] <= kWallPlaneMisfit)) {
+      exact_walks_.fetch_add(1, std::memory_order_relaxed);
+      const BandSpectrum t = transmittance_.along(x, wi, r);
+      for (int b = 0; b < nb; ++b) T[b] = t[b];
+      return true;
+    }
+    if (!(plane[0] * (x.position.x - node.position.x) + plane[1] * (x.position.y - node.position.y) +
+              plane[2] * (x.position.z - node.position.z) > 0))
+      return false;
+    double wsum = 0, g[optics::kMaxBands] = {}, g_mean[optics::kMaxBands] = {};
+    int seen = 0;
+    for (int k = 0; k < 4; ++k) {
+      if (depth_.blocked(n, v[std::size_t(k)])) continue;
+      ++seen;
+      const double* gv = depth_.mean_extinction(n, v[std::size_t(k)]);
+      const double a = lambda[k] > kWeightFloor ? lambda[k] : 0.0;
+      wsum += a;
+      for (int b = 0; b < nb; ++b) {
+        g[b] += a * gv[b];
+        g_mean[b] += gv[b];
+      }
+    }
+    for (int b = 0; b < nb; ++b)
+      T[b] = std::exp(-(wsum > kWeightFloor ? g[b] / wsum : g_mean[b] / std::max(seen, 1)) * r);
     return true;
   }
   for (int b = 0; b < nb; ++b) {
@@ -315,7 +348,7 @@ BandSpectrum ViewDirect::in_scatter_path(const glm::dvec3& o, const glm::dvec3& 
         // through its values at both ends and the midpoint. With t = (u - u_m) / du in
         // [-1/2, 1/2], phi = phi_m + D t + 4 c t^2 (D = phi_b - phi_a, c = (phi_a + phi_b)/2 -
         // phi_m), and  ∫ e^{-phi} du = du e^{-phi_m} sinh(D/2)/(D/2) (1 - c/3 + O(c^2, c D^2)).
-        // Accepted where |c| <= 1e-3 in every band (error ~ c^2 / 10 < 1e-7) and the segment is
+        // Accepted where c is small in every band (kSmoothCurvature above) and the segment is
         // at most one panel wide (an eighth of one for an anisotropic phase function);
         // otherwise Gauss-Legendre panels (step B).
         if (dua <= one_point_du) {
@@ -333,7 +366,7 @@ BandSpectrum ViewDirect::in_scatter_path(const glm::dvec3& o, const glm::dvec3& 
           for (int bd = 0; bd < nb && smooth; ++bd) {
             const double pa = depth_at(bd, sa, ra), pm = depth_at(bd, sm, r), pb = depth_at(bd, sb, rb);
             const double curv = 0.5 * (pa + pb) - pm, half = 0.5 * (pb - pa);
-            smooth = std::abs(curv) <= 1e-3;
+            smooth = std::abs(curv) <= kSmoothCurvature && std::abs(curv) * (pb - pa) * (pb - pa) <= kSmoothCurvatureDepth;
             // sinh(x)/x by its series where x is small (no cancellation), else from exp.
             const double x2 = half * half;
             const double sinhc = std::abs(half) < 0.5

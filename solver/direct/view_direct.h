@@ -12,7 +12,7 @@
 // point where it spans at most one panel (max_panel_angle; an eighth of one for an
 // anisotropic phase function): the intensity and phase at the u-midpoint, the transmittance
 // integrated exactly for an optical depth quadratic in u through its values at the ends and
-// the midpoint (accepted where its curvature is under 1e-3: error < 1e-7). Wider segments,
+// the midpoint (accepted where its curvature is under 3e-2: error < 1e-4). Wider segments,
 // or a curved depth, take panels of at most max_panel_angle, each by Gauss-Legendre with
 // `order` points. Near the foot point the u-range per metre is largest (1/h), so the rule
 // refines itself where the glow peaks.
@@ -25,9 +25,12 @@
 // | some vertex blocked (a shadow edge crosses) | single scattering: the segment cut at the    |
 // |                                             | tet's shadow plane (light_depth.h), its lit  |
 // |                                             | part with g from the seen vertices; wall     |
-// |                                             | hit: an exact walk (Transmittance::along)    |
-// So a shadow on a wall is as sharp as the exact walk that draws it, and a shadow edge in the
-// smoke (a light shaft's side) is as sharp as the fitted plane, with no walk per view ray.
+// |                                             | hit: the side of the plane where it fits the |
+// |                                             | shadow (one straight edge casts it), else an |
+// |                                             | exact walk (Transmittance::along)            |
+// So a shadow on a wall is exact (the plane of a straight edge's shadow is that shadow's
+// surface; a corner's takes the walk), and a shadow edge in the smoke (a light shaft's side)
+// is as sharp as the fitted plane, with no walk per view ray.
 // Limits: a shadow that falls wholly between a tet's vertices (an obstruction smaller than the
 // tets around it), or light that reaches a tet all of whose vertices are blocked (a slit
 // narrower than the tets), is missed; the mesher's refinement near obstructions keeps those rare.

@@ -165,8 +165,12 @@ TEST(ViewDirect, ShadowOfAnObstructionMatchesExactShadowWalks) {
   ASSERT_GT(vd.far_surface().far_pairs(), 0u);
   for (const ViewDirect* view : {&all_exact, &vd}) {
     double worst = 0;
-    int shaded = 0, missed = 0;
+    int shaded = 0, missed = 0, mixed = 0;
+    const std::uint64_t walks_before = view->exact_walks();
     for (std::size_t b = 0; b < m.boundary_faces.size(); ++b) {
+      int blocked = 0;
+      for (const std::int32_t v : m.tets[std::size_t(m.boundary_face_tet[b])]) blocked += depth.blocked(0, v) ? 1 : 0;
+      mixed += blocked > 0 && blocked < 4;
       glm::dvec3 x(0);
       for (int k = 0; k < 3; ++k) x += m.points[std::size_t(m.boundary_faces[b][std::size_t(k)])] / 3.0;
       const ScenePoint p{x, m.boundary_face_tet[b], std::int32_t(b)};
@@ -180,12 +184,34 @@ TEST(ViewDirect, ShadowOfAnObstructionMatchesExactShadowWalks) {
       shaded += e_ref == 0 && glm::dot(n, c - x) > 0;
     }
     const bool far = view == &vd;
-    std::printf("wall irradiance (%s): worst relative difference %.2e over %zu faces (%d in shadow, %d slivers missed)\n",
-                far ? "far field" : "every node exact", worst, m.boundary_faces.size(), shaded, missed);
+    const std::uint64_t walks = view->exact_walks() - walks_before;
+    std::printf("wall irradiance (%s): worst relative difference %.2e over %zu faces (%d in shadow, %d slivers missed); "
+                "%d faces in mixed tets, %llu exact walks\n",
+                far ? "far field" : "every node exact", worst, m.boundary_faces.size(), shaded, missed, mixed,
+                static_cast<unsigned long long>(walks));
     EXPECT_GT(shaded, 0);
+    // Where one straight edge of the block casts the shadow through a wall tet, its shadow plane
+    // decides (no walk); the tets the shadow's corners cross keep exact walks.
+    EXPECT_GT(walks, 0u);
+    EXPECT_LT(walks, std::uint64_t(mixed) / 2);
     EXPECT_LE(missed, int(m.boundary_faces.size() / 100));
     // Exact: rounding. Far field: the centroid is where it was checked against the exact field
     // (far_tolerance 1e-3), plus its float storage.
     EXPECT_LT(worst, far ? 1.001e-3 : 1e-9);
   }
+  // Off the centroids too (points towards each corner of each face, every node exact): where
+  // a shadow plane decides instead of a walk it draws the same shadow.
+  int points = 0, disagree = 0;
+  for (std::size_t b = 0; b < m.boundary_faces.size(); ++b)
+    for (int corner = 0; corner < 3; ++corner) {
+      glm::dvec3 x(0);
+      for (int k = 0; k < 3; ++k) x += (k == corner ? 0.8 : 0.1) * m.points[std::size_t(m.boundary_faces[b][std::size_t(k)])];
+      const ScenePoint p{x, m.boundary_face_tet[b], std::int32_t(b)};
+      const glm::dvec3 n = -m.boundary_face_normal(b);
+      const double e_ref = dl.irradiance(p, n, 1)[0], e = all_exact.irradiance(p, n)[0];
+      ++points;
+      disagree += std::abs(e - e_ref) > 1e-9 * std::max(e_ref, 1e-3);
+    }
+  std::printf("wall irradiance off the centroids: %d of %d points differ from the exact walk\n", disagree, points);
+  EXPECT_LE(disagree, points / 200);
 }
