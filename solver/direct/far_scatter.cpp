@@ -33,7 +33,7 @@ bool node_field(const LightNode& node, const SceneLight& light, const glm::dvec3
 
 bool node_intensity(const LightNode& node, const SceneLight& l, const glm::dvec3& wi, int nb, double* value) {
   if (l.kind == SceneLight::Kind::Point) {
-    const double iy = l.point->luminous_intensity(-wi);
+    const double iy = node.intensity ? (*node.intensity)(-wi) : l.point->luminous_intensity(-wi);
     if (!(iy > 0)) return false;
     for (int b = 0; b < nb; ++b) value[b] = l.point->chromaticity()[b] * iy;
     return true;
@@ -67,12 +67,22 @@ void FarFieldTable::set_near(const std::vector<std::vector<std::uint32_t>>& near
   for (const auto& list : near) near_.insert(near_.end(), list.begin(), list.end());
 }
 
-double FarScatter::eval(std::int32_t t, int band, const double* l) const {
+void FarScatter::basis(const double* l, double* phi) {
+  for (int k = 0; k < 4; ++k) phi[k] = l[k] * (2.0 * l[k] - 1.0);
+  for (int e = 0; e < 6; ++e) phi[4 + e] = 4.0 * l[kEdge[e][0]] * l[kEdge[e][1]];
+}
+
+double FarScatter::eval_basis(std::int32_t t, int band, const double* phi) const {
   const float* f = table_.field(std::size_t(t), band);
   double sum = 0;
-  for (int k = 0; k < 4; ++k) sum += double(f[k]) * l[k] * (2.0 * l[k] - 1.0);
-  for (int e = 0; e < 6; ++e) sum += double(f[4 + e]) * 4.0 * l[kEdge[e][0]] * l[kEdge[e][1]];
+  for (int k = 0; k < 10; ++k) sum += double(f[k]) * phi[k];
   return sum;
+}
+
+double FarScatter::eval(std::int32_t t, int band, const double* l) const {
+  double phi[10];
+  basis(l, phi);
+  return eval_basis(t, band, phi);
 }
 
 FarScatter::FarScatter(const mesh::TetMesh& mesh, const MediumOptics& medium, const SceneLights& lights,

@@ -99,6 +99,9 @@ public:
   // F at barycentric coordinates lambda of tet t (P2 basis over the points vertex 0..3, edges
   // 01, 02, 03, 12, 13, 23), band b (lx).
   double eval(std::int32_t t, int band, const double* lambda) const;
+  // The 10 P2 basis values at barycentrics lambda, and F from them (one basis for every band).
+  static void basis(const double* lambda, double* phi);
+  double eval_basis(std::int32_t t, int band, const double* phi) const;
 };
 
 // What a light node sends towards a point in direction -wi (wi unit, from the point to the

@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "solver/direct/transmittance.h"
+#include "solver/lights/photometric_light.h"
 
 namespace vst::direct {
 namespace {
@@ -61,6 +62,7 @@ LightDepth::LightDepth(const mesh::TetWalker& walker, const MediumOptics& medium
       LightNode n;
       n.light = li;
       n.position = l.point->position();
+      if (const auto* web = dynamic_cast<const lights::PhotometricLight*>(l.point)) n.intensity = IntensityTable::make(*web);
       nodes_.push_back(std::move(n));
     } else if (l.kind == SceneLight::Kind::Area) {
       add_area_nodes(li, *l.area, settings.scatter_nodes, true, bands_, nodes_);
@@ -208,6 +210,18 @@ LightDepth::LightDepth(const mesh::TetWalker& walker, const MediumOptics& medium
     out[3] = misfit;
   }
   walks_ += plane_walks;
+  // The planes per tet (CSR), so that a view's look-up is a scan of one tet's few entries.
+  tet_plane_start_.assign(tets_ + 1, 0);
+  for (const std::uint64_t key : plane_keys_) ++tet_plane_start_[std::size_t(key % tets_) + 1];
+  for (std::size_t t = 0; t < tets_; ++t) tet_plane_start_[t + 1] += tet_plane_start_[t];
+  tet_plane_node_.resize(plane_keys_.size());
+  tet_plane_index_.resize(plane_keys_.size());
+  std::vector<std::uint32_t> fill(tet_plane_start_.begin(), tet_plane_start_.end() - 1);
+  for (std::size_t i = 0; i < plane_keys_.size(); ++i) {
+    const std::uint32_t k = fill[std::size_t(plane_keys_[i] % tets_)]++;
+    tet_plane_node_[k] = std::uint32_t(plane_keys_[i] / tets_);
+    tet_plane_index_[k] = std::uint32_t(i);
+  }
   seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
@@ -217,10 +231,10 @@ namespace vst::direct {
 
 const double* LightDepth::shadow_plane(std::size_t node, std::int32_t tet) const {
   if (plane_keys_.empty() || tet < 0) return nullptr;
-  const std::uint64_t key = std::uint64_t(node) * tets_ + std::uint64_t(tet);
-  const auto it = std::lower_bound(plane_keys_.begin(), plane_keys_.end(), key);
-  if (it == plane_keys_.end() || *it != key) return nullptr;
-  return &plane_normals_[std::size_t(it - plane_keys_.begin()) * kPlaneDoubles];
+  // A tet holds the planes of the few nodes whose shadows cross it: a short scan.
+  for (std::uint32_t k = tet_plane_start_[std::size_t(tet)]; k < tet_plane_start_[std::size_t(tet) + 1]; ++k)
+    if (tet_plane_node_[k] == node) return &plane_normals_[std::size_t(tet_plane_index_[k]) * kPlaneDoubles];
+  return nullptr;
 }
 
 }  // namespace vst::direct

@@ -38,12 +38,14 @@
 // one straight edge casts the shadow, so the plane is the shadow's surface); elsewhere (a
 // shadow's corner) it takes an exact walk, so a shadow on a wall stays exact (view_direct.h).
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include "mesh/field/tet_walker.h"
+#include "solver/direct/intensity_table.h"
 #include "solver/direct/medium_optics.h"
 #include "solver/direct/scene_lights.h"
 
@@ -64,6 +66,9 @@ struct LightNode {
   // `normal` (unit, into the fluid) with the cosine law.
   optics::BandSpectrum radiance_area;
   glm::dvec3 normal{0};
+  // Photometric (IES, EULUMDAT) point nodes: the light's intensity over directions
+  // (intensity_table.h), shared by the frame's copies of the node.
+  std::shared_ptr<const IntensityTable> intensity;
 };
 
 class LightDepth {
@@ -104,6 +109,7 @@ private:
   std::size_t tets_ = 0;
   std::vector<std::uint64_t> plane_keys_;
   std::vector<double> plane_normals_;
+  std::vector<std::uint32_t> tet_plane_start_, tet_plane_node_, tet_plane_index_;  // per tet: (node, plane)
 };
 
 }  // namespace vst::direct

@@ -57,6 +57,22 @@ ViewDirect::ViewDirect(const mesh::TetWalker& walker, const MediumOptics& medium
     if (depth.nodes()[n].for_scatter) scatter_nodes_.push_back(std::uint32_t(n));
   for (std::size_t n = 0; n < depth.nodes().size(); ++n)
     if (depth.nodes()[n].for_surface) surface_nodes_.push_back(std::uint32_t(n));
+  // Per tet the inverse of its edge matrix and its first vertex, for barycentrics (12 doubles:
+  // a view asks twice per segment, and inverting per call was 3 % of a view).
+  inverse_.resize(mesh_.num_tets() * 12);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t t = 0; t < std::int64_t(mesh_.num_tets()); ++t) {
+    const auto& v = mesh_.tets[std::size_t(t)];
+    const glm::dvec3 p0 = mesh_.points[std::size_t(v[0])];
+    const glm::dmat3 inv = glm::inverse(glm::dmat3(mesh_.points[std::size_t(v[1])] - p0, mesh_.points[std::size_t(v[2])] - p0,
+                                                   mesh_.points[std::size_t(v[3])] - p0));
+    double* a = &inverse_[std::size_t(t) * 12];
+    for (int c = 0; c < 3; ++c)
+      for (int r = 0; r < 3; ++r) a[c * 3 + r] = inv[c][r];
+    a[9] = p0.x;
+    a[10] = p0.y;
+    a[11] = p0.z;
+  }
   far_ = FarScatter(mesh_, medium, lights, depth, settings.far);
   far_surface_ = FarSurface(mesh_, lights, depth, settings.far);
 }
@@ -64,15 +80,11 @@ ViewDirect::ViewDirect(const mesh::TetWalker& walker, const MediumOptics& medium
 std::uint64_t ViewDirect::exact_walks() const { return exact_walks_.load(std::memory_order_relaxed); }
 
 void ViewDirect::barycentric(std::int32_t t, const glm::dvec3& p, double* lambda) const {
-  const auto& v = mesh_.tets[std::size_t(t)];
-  const glm::dvec3 p0 = mesh_.points[std::size_t(v[0])];
-  const glm::dmat3 m(mesh_.points[std::size_t(v[1])] - p0, mesh_.points[std::size_t(v[2])] - p0,
-                     mesh_.points[std::size_t(v[3])] - p0);
-  const glm::dvec3 l = glm::inverse(m) * (p - p0);
-  lambda[0] = 1.0 - l.x - l.y - l.z;
-  lambda[1] = l.x;
-  lambda[2] = l.y;
-  lambda[3] = l.z;
+  // The tet's stored inverse edge matrix (constructor) times p - p0.
+  const double* a = &inverse_[std::size_t(t) * 12];
+  const double x = p.x - a[9], y = p.y - a[10], z = p.z - a[11];
+  for (int k = 0; k < 3; ++k) lambda[k + 1] = a[k] * x + a[3 + k] * y + a[6 + k] * z;
+  lambda[0] = 1.0 - lambda[1] - lambda[2] - lambda[3];
 }
 
 bool ViewDirect::emitted(std::size_t n, const glm::dvec3& wi, double* value) const {
@@ -111,7 +123,8 @@ bool ViewDirect::light_transmittance(std::size_t n, const ScenePoint& x, const d
     if (!(plane[0] * (x.position.x - node.position.x) + plane[1] * (x.position.y - node.position.y) +
               plane[2] * (x.position.z - node.position.z) > 0))
       return false;
-    double wsum = 0, g[optics::kMaxBands] = {}, g_mean[optics::kMaxBands] = {};
+    double wsum = 0, g[optics::kMaxBands], g_mean[optics::kMaxBands];
+    for (int b = 0; b < nb; ++b) g[b] = g_mean[b] = 0;
     int seen = 0;
     for (int k = 0; k < 4; ++k) {
       if (depth_.blocked(n, v[std::size_t(k)])) continue;
@@ -280,11 +293,11 @@ BandSpectrum ViewDirect::in_scatter_path(const glm::dvec3& o, const glm::dvec3& 
       // ends (affine in s); their ratio is g at a point. Where no seen vertex has weight on the
       // segment (it runs along the blocked vertices' face), the mean of the seen vertices.
       double w0 = 1, w1 = 1;
-      double g_mean[optics::kMaxBands] = {};
+      double g_mean[optics::kMaxBands];  // (only nb entries are set: zeroing all 64 cost 2 %)
       if (!in_tet) {
         w0 = w1 = 0;
         int seen = 0;
-        for (int bd = 0; bd < nb; ++bd) g0[bd] = g1[bd] = 0;
+        for (int bd = 0; bd < nb; ++bd) g0[bd] = g1[bd] = g_mean[bd] = 0;
         for (int k = 0; k < 4; ++k) {
           if (depth_.blocked(n, tv[std::size_t(k)])) continue;
           ++seen;
@@ -441,6 +454,10 @@ void ViewDirect::add_far_field(const PathSegment& seg, const double* l0, const d
   const double len = seg.t1 - seg.t0;
   double lm[4];
   for (int k = 0; k < 4; ++k) lm[k] = 0.5 * (l0[k] + l1[k]);
+  double phi0[10], phim[10], phi1[10];  // the P2 basis at both ends and the middle, for every band
+  FarScatter::basis(l0, phi0);
+  FarScatter::basis(lm, phim);
+  FarScatter::basis(l1, phi1);
   for (int b = 0; b < nb; ++b) {
     const double sig = medium_.sigma_s(seg.tet, b);
     if (!(sig > 0)) continue;
@@ -461,7 +478,8 @@ void ViewDirect::add_far_field(const PathSegment& seg, const double* l0, const d
       m1 = (m0 - e) * inv;
       m2 = (2.0 * m1 - e) * inv;
     }
-    const double f0 = far_.eval(seg.tet, b, l0), fm = far_.eval(seg.tet, b, lm), f1 = far_.eval(seg.tet, b, l1);
+    const double f0 = far_.eval_basis(seg.tet, b, phi0), fm = far_.eval_basis(seg.tet, b, phim),
+                 f1 = far_.eval_basis(seg.tet, b, phi1);
     const double integral = f0 * (2.0 * m2 - 3.0 * m1 + m0) + fm * 4.0 * (m1 - m2) + f1 * (2.0 * m2 - m1);
     sum[b] += std::exp(-tau0[b]) * sig * kIsotropicPhase * len * integral;
   }

@@ -104,6 +104,7 @@ private:
   optics::GaussLegendreRule rule_;
   std::array<bool, optics::kMaxBands> isotropic_{};  // per band: p = 1/(4 pi), no evaluation
   std::vector<std::uint32_t> scatter_nodes_, surface_nodes_;  // nodes with for_scatter, for_surface
+  std::vector<double> inverse_;  // per tet: inverse edge matrix (column-major) and first vertex
   FarScatter far_;
   FarSurface far_surface_;
   mutable std::atomic<std::uint64_t> exact_walks_{0};

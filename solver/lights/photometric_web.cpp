@@ -105,6 +105,24 @@ PhotometricWeb::PhotometricWeb(PhotometricSystem system, std::vector<double> pla
   if (periodic_ && planes_.size() > 1)
     require(planes_.back() - planes_.front() <= 360.0 + kEps, "periodic planes must span at most 360 degrees");
   build_cells();
+  const double step = (polars_.back() - polars_.front()) / double(polars_.size() - 1);
+  bool even = step > 0;
+  for (std::size_t j = 0; j < polars_.size() && even; ++j)
+    even = std::abs(polars_[j] - (polars_.front() + double(j) * step)) <= 1e-9 * step;
+  polar_step_ = even ? step : 0.0;
+}
+
+std::size_t PhotometricWeb::polar_interval(double theta) const {
+  const std::size_t last = polars_.size() - 2;
+  if (polar_step_ <= 0) {
+    const std::size_t j = static_cast<std::size_t>(std::upper_bound(polars_.begin(), polars_.end(), theta) - polars_.begin());
+    return std::clamp<std::size_t>(j, 1, polars_.size() - 1) - 1;
+  }
+  // The division's guess, then the table's own comparisons (the same j as upper_bound).
+  std::size_t j = std::min(last, static_cast<std::size_t>(std::max(0.0, (theta - polars_.front()) / polar_step_)));
+  while (j < last && polars_[j + 1] <= theta) ++j;
+  while (j > 0 && polars_[j] > theta) --j;
+  return j;
 }
 
 glm::dvec2 PhotometricWeb::angles(const glm::dvec3& d) const {
@@ -124,8 +142,7 @@ glm::dvec3 PhotometricWeb::direction(double phi_deg, double theta_deg) const {
 bool PhotometricWeb::locate(double phi, double theta, std::size_t* plane, double* s, std::size_t* polar, double* t) const {
   if (theta < polars_.front() - kEps || theta > polars_.back() + kEps) return false;
   theta = std::clamp(theta, polars_.front(), polars_.back());
-  std::size_t j = static_cast<std::size_t>(std::upper_bound(polars_.begin(), polars_.end(), theta) - polars_.begin());
-  j = std::clamp<std::size_t>(j, 1, polars_.size() - 1) - 1;
+  const std::size_t j = polar_interval(theta);
   *polar = j;
   *t = (theta - polars_[j]) / (polars_[j + 1] - polars_[j]);
   const std::size_t n = planes_.size();
@@ -155,6 +172,16 @@ bool PhotometricWeb::locate(double phi, double theta, std::size_t* plane, double
 }
 
 double PhotometricWeb::intensity(const glm::dvec3& d) const {
+  if (planes_.size() == 1) {
+    // Rotationally symmetric: the polar angle alone (no azimuth, no atan2); the same
+    // interpolation as below, where s = 0.
+    const double theta = std::acos(std::clamp(glm::dot(d, axes_of(system_).pole), -1.0, 1.0)) / kDeg;
+    if (theta < polars_.front() - kEps || theta > polars_.back() + kEps) return 0.0;
+    const double th = std::clamp(theta, polars_.front(), polars_.back());
+    const std::size_t q = polar_interval(th);
+    const double t = (th - polars_[q]) / (polars_[q + 1] - polars_[q]);
+    return (1 - t) * cd_[0][q] + t * cd_[0][q + 1];
+  }
   glm::dvec2 a = angles(d);
   std::size_t p, q;
   double s, t;

@@ -66,6 +66,9 @@ private:
     double flux;
   };
   bool locate(double phi, double theta, std::size_t* plane, double* s, std::size_t* polar, double* t) const;
+  // The polar interval j with polars_[j] <= theta < polars_[j + 1] (theta within the table),
+  // as std::upper_bound finds it: a division where the angles are evenly spaced.
+  std::size_t polar_interval(double theta) const;
   int cell_index(double phi, double theta) const;
   void build_cells();
 
@@ -76,6 +79,7 @@ private:
   std::vector<Cell> cells_;
   std::vector<double> cdf_;
   double flux_ = 0;
+  double polar_step_ = 0;  // degrees, where the polar angles are evenly spaced (else 0)
 };
 
 // Reflection of a set of planes about `axis` (deg): adds phi' = 2 axis - phi for every plane,
