@@ -393,6 +393,7 @@ ProjectionSettings read_projection(TableReader r) {
   p.panel_order = int(r.integer("panel_order", p.panel_order, 1, 16));
   p.far_size_ratio = r.in_range("far_size_ratio", p.far_size_ratio, 0.0, 1.0);
   p.far_tolerance = r.in_range("far_tolerance", p.far_tolerance, 1e-9, 0.1);
+  p.far_shadow_share = r.in_range("far_shadow_share", p.far_shadow_share, 0.0, 0.1);
   r.finish();
   return p;
 }

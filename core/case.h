@@ -236,6 +236,7 @@ struct ProjectionSettings {
   int panel_order = 3;         // deterministic: Gauss-Legendre points per panel
   double far_size_ratio = 0.2;  // deterministic: tet size / distance up to which a node joins the far field (0: off)
   double far_tolerance = 1e-3;  // deterministic: largest relative error of the far field at a tet's centroid
+  double far_shadow_share = 1e-2;  // deterministic: a node's share of a tet's light below which its shadow edge there is smooth
   SourceLocation where;
 };
 

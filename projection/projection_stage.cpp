@@ -223,7 +223,8 @@ struct FrameScene {
                                                ctx.direct.tolerance});
       view_direct.emplace(ctx.scene.walker, medium, ctx.scene.lights, *depth,
                           direct::ViewDirectSettings{ctx.c.projection.panel_angle, ctx.c.projection.panel_order,
-                                                      direct::FarScatterSettings{ctx.c.projection.far_size_ratio, ctx.c.projection.far_tolerance}});
+                                                      direct::FarScatterSettings{ctx.c.projection.far_size_ratio, ctx.c.projection.far_tolerance,
+                                                                                 ctx.c.projection.far_shadow_share}});
       scene.view_direct = &*view_direct;
       note = label + ": light depth for " + std::to_string(depth->nodes().size()) + " light nodes x " +
           std::to_string(depth->num_vertices()) + " vertices, " + std::to_string(depth->shadow_tets()) +

@@ -2,8 +2,10 @@
 #include "solver/direct/far_scatter.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include <glm/geometric.hpp>
 
@@ -87,7 +89,8 @@ double FarScatter::eval(std::int32_t t, int band, const double* l) const {
 
 FarScatter::FarScatter(const mesh::TetMesh& mesh, const MediumOptics& medium, const SceneLights& lights,
                        const LightDepth& depth, FarScatterSettings settings) {
-  require(settings.max_size_ratio >= 0 && settings.check_tolerance > 0, "FarScatterSettings: ratio >= 0, tolerance > 0");
+  require(settings.max_size_ratio >= 0 && settings.check_tolerance > 0 && settings.shadow_share >= 0,
+          "FarScatterSettings: ratio >= 0, tolerance > 0, shadow share >= 0");
   require(depth.num_vertices() == mesh.points.size(), "FarScatter: light depth of another mesh");
   if (settings.max_size_ratio == 0) {
     off_reason_ = "far_size_ratio = 0";
@@ -123,8 +126,43 @@ FarScatter::FarScatter(const mesh::TetMesh& mesh, const MediumOptics& medium, co
         for (int b = 0; b < nb; ++b) out[b] = 0;  // a vertex at the node itself: never far (step 2)
     }
 
+  // The summed field of every scatter node at each vertex: what a node's error is measured
+  // against (a weak node may err by more of its own light than the dominant one).
+  std::vector<double> total(mesh.points.size() * nbs, 0.0);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t v = 0; v < std::int64_t(mesh.points.size()); ++v)
+    for (std::size_t i = 0; i < scatter.size(); ++i)
+      for (std::size_t b = 0; b < nbs; ++b)
+        total[std::size_t(v) * nbs + b] += at_vertex[(i * mesh.points.size() + std::size_t(v)) * nbs + b];
+
   // Step 2: per tet, which nodes are far (size rule, visibility, centroid check), and the sum
   // of their P2 fields. Near lists are gathered per tet, then concatenated in tet order.
+  // A weak node's shadow edge in tet (vertices tv, P2 points p): its P2 values with 0 at and
+  // next to the blocked vertices, into f; true where twice the largest is within `share` of
+  // the tet's smallest vertex total in every band (the error bound, far_scatter.h).
+  auto weak_shadow = [&](std::size_t i, std::uint32_t n, const std::array<std::int32_t, 4>& tv, const glm::dvec3* p,
+                         const double* floor_total, double share, double* f) {
+    if (!(share > 0)) return false;
+    const LightNode& node = nodes[n];
+    for (int k = 0; k < 10; ++k) {
+      const int a = k < 4 ? k : kEdge[k - 4][0], c = k < 4 ? k : kEdge[k - 4][1];
+      for (int b = 0; b < nb; ++b) f[k * nb + b] = 0;
+      if (depth.blocked(n, tv[std::size_t(a)]) || depth.blocked(n, tv[std::size_t(c)])) continue;
+      if (k < 4) {
+        for (int b = 0; b < nb; ++b)
+          f[k * nb + b] = at_vertex[(i * mesh.points.size() + std::size_t(tv[std::size_t(k)])) * nbs + std::size_t(b)];
+      } else {
+        double g[optics::kMaxBands];
+        const double* ga = depth.mean_extinction(n, tv[std::size_t(a)]);
+        const double* gb = depth.mean_extinction(n, tv[std::size_t(c)]);
+        for (int b = 0; b < nb; ++b) g[b] = 0.5 * (ga[b] + gb[b]);
+        if (!node_field(node, lights[node.light], p[k], g, nb, &f[k * nb])) return false;
+      }
+      for (int b = 0; b < nb; ++b)
+        if (!(2.0 * f[k * nb + b] <= share * floor_total[b])) return false;
+    }
+    return true;
+  };
   table_.reset(tets, nb, 10);
   std::vector<std::vector<std::uint32_t>> near(tets);
   std::uint64_t far_pairs = 0;
@@ -139,13 +177,27 @@ FarScatter::FarScatter(const mesh::TetMesh& mesh, const MediumOptics& medium, co
     double diameter = 0;
     for (int e = 0; e < 6; ++e) diameter = std::max(diameter, glm::length(p[kEdge[e][0]] - p[kEdge[e][1]]));
     double sum[10 * optics::kMaxBands] = {};
+    double floor_total[optics::kMaxBands];  // per band, the smallest vertex total of all nodes
+    for (int b = 0; b < nb; ++b) {
+      floor_total[b] = std::numeric_limits<double>::infinity();
+      for (int k = 0; k < 4; ++k) floor_total[b] = std::min(floor_total[b], total[std::size_t(tv[std::size_t(k)]) * nbs + std::size_t(b)]);
+    }
     bool any = false;
     for (std::size_t i = 0; i < scatter.size(); ++i) {
       const std::uint32_t n = scatter[i];
       const LightNode& node = nodes[n];
-      bool far = node.tet != t && diameter <= settings.max_size_ratio * glm::length(node.position - centroid);
-      for (int k = 0; k < 4 && far; ++k) far = !depth.blocked(n, tv[std::size_t(k)]);
+      int blocked = 0;
+      for (int k = 0; k < 4; ++k) blocked += depth.blocked(n, tv[std::size_t(k)]) ? 1 : 0;
       double f[10 * optics::kMaxBands];
+      if (node.tet != t && blocked > 0 && blocked < 4 &&
+          weak_shadow(i, n, tv, p, floor_total, settings.shadow_share, f)) {
+        ++far_pairs;
+        any = true;
+        for (int k = 0; k < 10; ++k)
+          for (int b = 0; b < nb; ++b) sum[b * 10 + k] += f[k * nb + b];
+        continue;
+      }
+      bool far = node.tet != t && blocked == 0 && diameter <= settings.max_size_ratio * glm::length(node.position - centroid);
       if (far) {
         // The 10 P2 values: vertices from step 1, edge midpoints with the edge-mean g.
         for (int k = 0; k < 4; ++k)
@@ -170,7 +222,7 @@ FarScatter::FarScatter(const mesh::TetMesh& mesh, const MediumOptics& medium, co
           for (int k = 0; k < 4; ++k) p2 -= 0.125 * f[k * nb + b];
           for (int e = 0; e < 6; ++e) p2 += 0.25 * f[(4 + e) * nb + b];
           for (int k = 0; k < 10; ++k) scale = std::max(scale, f[k * nb + b]);
-          far = std::abs(p2 - exact[b]) <= settings.check_tolerance * std::max(exact[b], 1e-300) ||
+          far = std::abs(p2 - exact[b]) <= settings.check_tolerance * std::max({exact[b], floor_total[b], 1e-300}) ||
                 (scale == 0 && exact[b] == 0);
         }
       }

@@ -11,6 +11,11 @@
 // |                                        |         |      | diameter <= ratio x its distance; 0: off |
 // | check_tolerance (`far_tolerance`)      | 1e-3    | -    | and where the P2 field at the tet's      |
 // |                                        |         |      | centroid is within this of the exact one |
+// |                                        |         |      | (relative to the larger of the node's    |
+// |                                        |         |      | field and all scatter nodes' there)      |
+// | shadow_share (`far_shadow_share`)      | 1e-2    | -    | a node whose light over a tet is at most |
+// |                                        |         |      | this share of all nodes' light there     |
+// |                                        |         |      | joins across its shadow edge; 0: never   |
 //
 // The field, per band: F(x) = sum over far nodes n of I_n(-w_n) T_n(x) / r_n(x)^2 (lx: the
 // irradiance of a sphere's cross-section, "scalar irradiance" from that direction), at the 10
@@ -21,8 +26,15 @@
 // Why P2: the 1/r^2 of a node is convex; linear interpolation over a tet of relative size
 // delta errs by ~delta^2 (4 % at 0.2), quadratic by ~delta^3 / 10 (0.1 %); the centroid check
 // catches what the size rule does not (a beam edge or an IES cut-off crossing the tet).
-// A node is far for a tet only if all four vertices see it (no shadow edge inside) and it does
-// not lie in the tet. Cost per frame: one emission per (node, vertex), 7 per far (node, tet).
+// A node is far for a tet only if it does not lie in the tet and all four vertices see it (no
+// shadow edge inside), or if it is weak there: where its shadow edge crosses a tet whose light
+// is mostly other nodes' (the sign's shadow of a beam under a lamp), its P2 field is taken with
+// 0 at and next to the blocked vertices, so its edge is smooth over the tet instead of cut at
+// the shadow plane; admitted where twice its largest P2 value is at most shadow_share of the
+// smallest vertex total of all scatter nodes, which bounds the error to that share of the
+// tet's direct single-scattering source. The centroid check is likewise measured against the
+// larger of the node's own field and that total: the far field's error is the summed field's.
+// Cost per frame: one emission per (node, vertex), 7 per far (node, tet).
 #include <cstdint>
 #include <span>
 #include <string>
@@ -38,6 +50,7 @@ namespace vst::direct {
 struct FarScatterSettings {
   double max_size_ratio = 0.2;
   double check_tolerance = 1e-3;
+  double shadow_share = 1e-2;
 };
 
 // What both far fields store per element (a tet here, a boundary face in far_surface.h): the

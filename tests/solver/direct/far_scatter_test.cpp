@@ -130,6 +130,48 @@ TEST(FarScatter, ViewIntegralAgreesWithEveryNodeExact) {
   }
 }
 
+TEST(FarScatter, AWeakLightsShadowEdgeJoinsWithinItsShare) {
+  // A 1 m block; a 2000 cd lamp above it lights the room, a 5 cd bulb beside it casts the
+  // block's shadow across the room. Where the bulb's light is under shadow_share of the
+  // tet's total, its shadow edge joins the far field (smooth over the tet): the rays then err
+  // by at most that share of their single scattering; alone, the bulb keeps every edge exact.
+  const std::vector<direct::testing::Box> block{{{1.5, 1.5, 0.0}, {2.5, 2.5, 1.5}}};
+  const mesh::TetMesh m = direct::testing::box_mesh({8, 8, 6}, {0, 0, 0}, {4, 4, 3}, block);
+  const mesh::TetWalker walker(m);
+  const MediumOptics medium = direct::testing::grey_medium(m.num_tets(), 0.1, 0.3);  // isotropic
+  for (const bool with_lamp : {true, false}) {
+    SceneLights lights;
+    lights.add(std::make_unique<lights::PointLight>("bulb", glm::dvec3(2.0, 3.4, 1.0), 5.0, optics::BandSpectrum(1, 1.0)));
+    if (with_lamp)
+      lights.add(std::make_unique<lights::PointLight>("lamp", glm::dvec3(0.6, 0.7, 2.6), 2000.0, optics::BandSpectrum(1, 1.0)));
+    const LightDepth depth(walker, medium, lights);
+    ViewDirectSettings strict, exact_settings;
+    strict.far.shadow_share = 0;
+    exact_settings.far.max_size_ratio = 0;
+    const ViewDirect shared(walker, medium, lights, depth), sharp(walker, medium, lights, depth, strict),
+        exact(walker, medium, lights, depth, exact_settings);
+    const std::uint64_t joined = shared.far_field().far_pairs() - sharp.far_field().far_pairs();
+    double worst = 0;
+    for (int i = 0; i < 40; ++i) {
+      // Rays across the room behind the block, through the bulb's shadow edges.
+      const glm::dvec3 o(0.2 + 3.6 * (i % 8) / 7.0, 0.2, 0.2 + 2.6 * (i / 8) / 4.0);
+      const glm::dvec3 d = glm::normalize(glm::dvec3(2.0 - o.x + 0.4 * std::sin(i), 3.6, 1.4 - o.z));
+      const std::vector<PathSegment> path = walk_path(walker, o, d);
+      const double a = shared.in_scatter_path(o, d, path)[0], b = exact.in_scatter_path(o, d, path)[0];
+      if (b > 0) worst = std::max(worst, std::abs(a / b - 1));
+    }
+    std::printf("%s: %llu weak shadow-edge pairs joined; worst ray vs every node exact %.2e\n",
+                with_lamp ? "bulb + lamp" : "bulb alone", static_cast<unsigned long long>(joined), worst);
+    if (with_lamp) {
+      EXPECT_GT(joined, 0u);
+      EXPECT_LT(worst, strict.far.check_tolerance + ViewDirectSettings{}.far.shadow_share);
+    } else {
+      EXPECT_EQ(joined, 0u);  // the bulb is all the light there is: never weak
+      EXPECT_LT(worst, 2e-3);
+    }
+  }
+}
+
 TEST(FarScatter, OffForAnAnisotropicPhaseFunction) {
   const mesh::TetMesh m = direct::testing::box_mesh({8, 4, 4}, {0, 0, 0}, {4, 2, 2});
   const mesh::TetWalker walker(m);
