@@ -336,17 +336,24 @@ BandSpectrum ViewDirect::in_scatter_path(const glm::dvec3& o, const glm::dvec3& 
       // the transmittances still fall: the far part of a ray), each by Gauss-Legendre.
       // Optical depth eye -> x(s) -> node (band bd) at s, distance r from the node: the eye's
       // part exact (beta constant in the tet), the light's part g(s) r with g as below.
-      auto depth_at = [&](int bd, double s, double r) {
-        const double f = (s - seg.t0) * inv_len;
-        double g;
-        if (in_tet) {
-          g = medium_.extinction(seg.tet, bd);
-        } else {
-          // Seen-vertex mean extinction at x (light_depth.h): their weighted sum over their weight.
-          const double wx = w0 + f * (w1 - w0);
-          g = wx > kWeightFloor ? (g0[bd] + f * (g1[bd] - g0[bd])) / wx : g_mean[bd];
-        }
-        return tau[i * nbs + std::size_t(bd)] + medium_.extinction(seg.tet, bd) * (s - seg.t0) + g * r;
+      // Where s lies in the segment, once for every band: its fraction f, and the inverse of the
+      // seen vertices' weight there (0 where they have none: their mean g is used).
+      struct DepthPoint {
+        double ds, f, inv_w;
+      };
+      auto depth_point = [&](double s) {
+        DepthPoint q{s - seg.t0, (s - seg.t0) * inv_len, 0.0};
+        const double wx = w0 + q.f * (w1 - w0);
+        if (wx > kWeightFloor) q.inv_w = 1.0 / wx;
+        return q;
+      };
+      auto depth_at = [&](int bd, const DepthPoint& q, double r) {
+        // In the node's tet g is its extinction; elsewhere the seen-vertex mean extinction at x
+        // (light_depth.h): their weighted sum over their weight.
+        const double g = in_tet ? medium_.extinction(seg.tet, bd)
+            : q.inv_w > 0       ? (g0[bd] + q.f * (g1[bd] - g0[bd])) * q.inv_w
+                                : g_mean[bd];
+        return tau[i * nbs + std::size_t(bd)] + medium_.extinction(seg.tet, bd) * q.ds + g * r;
       };
       // Integrates [sa, sb] (inside this segment) in the equiangular variable u.
       auto integrate = [&](double sa, double sb) {
@@ -374,10 +381,11 @@ BandSpectrum ViewDirect::in_scatter_path(const glm::dvec3& o, const glm::dvec3& 
           const glm::dvec3 wi = v / r;
           if (!emitted(n, wi, value)) return;
           const double ra = h / ca, rb = h / cb;  // r at both ends (h sec u)
+          const DepthPoint qa = depth_point(sa), qm = depth_point(sm), qb = depth_point(sb);
           double factor[optics::kMaxBands];
           bool smooth = true;
           for (int bd = 0; bd < nb && smooth; ++bd) {
-            const double pa = depth_at(bd, sa, ra), pm = depth_at(bd, sm, r), pb = depth_at(bd, sb, rb);
+            const double pa = depth_at(bd, qa, ra), pm = depth_at(bd, qm, r), pb = depth_at(bd, qb, rb);
             const double curv = 0.5 * (pa + pb) - pm, half = 0.5 * (pb - pa);
             smooth = std::abs(curv) <= kSmoothCurvature && std::abs(curv) * (pb - pa) * (pb - pa) <= kSmoothCurvatureDepth;
             // sinh(x)/x by its series where x is small (no cancellation), else from exp.
@@ -418,12 +426,13 @@ BandSpectrum ViewDirect::in_scatter_path(const glm::dvec3& o, const glm::dvec3& 
             if (!emitted(n, wi, value)) continue;
             // ds = r^2 / h du: the source's 1/r^2 cancels, the weight is (pw / 2) w_k / h.
             const double w = 0.5 * pw * wk / h;
+            const DepthPoint q = depth_point(s);
             const double mu = glm::dot(wi, d);
             for (int bd = 0; bd < nb; ++bd) {
               const double sig = medium_.sigma_s(seg.tet, bd);
               if (!(sig > 0) || value[bd] == 0) continue;
               const double p_mu = isotropic_[std::size_t(bd)] ? kIsotropicPhase : medium_.phase(bd).eval(mu);
-              sum[bd] += std::exp(-depth_at(bd, s, r)) * sig * p_mu * value[bd] * w;
+              sum[bd] += std::exp(-depth_at(bd, q, r)) * sig * p_mu * value[bd] * w;
             }
           }
       };
