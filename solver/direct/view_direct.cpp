@@ -205,7 +205,7 @@ BandSpectrum ViewDirect::in_scatter_path(const glm::dvec3& o, const glm::dvec3& 
   // Step 1: the eye's optical depth at each segment start (exact, piecewise-constant beta) and
   // which segments scatter at all.
   // Per-thread scratch (a view calls this once per ray: no allocation per ray).
-  thread_local std::vector<double> tau, lam;
+  thread_local std::vector<double> tau, lam, eye_T, seg_T;
   thread_local std::vector<char> scatters;
   thread_local std::vector<NodeRay> node_rays;
   tau.assign(segs.size() * nbs, 0.0);
@@ -220,6 +220,23 @@ BandSpectrum ViewDirect::in_scatter_path(const glm::dvec3& o, const glm::dvec3& 
       acc[b] += medium_.extinction(g.tet, b) * l;
       if (l > 0 && medium_.sigma_s(g.tet, b) > 0) scatters[i] = 1;
     }
+  }
+  // The far field's segments need the eye's transmittance to their start and across them: one
+  // exponential per segment and band, the starts by running product (instead of three per
+  // far-field segment: 7 % of a view).
+  if (!far_.empty()) {
+    eye_T.resize(segs.size() * nbs);
+    seg_T.resize(segs.size() * nbs);
+    double running[optics::kMaxBands];
+    for (int b = 0; b < nb; ++b) running[b] = 1.0;
+    for (std::size_t i = 0; i < segs.size(); ++i)
+      for (int b = 0; b < nb; ++b) {
+        const std::size_t k = i * nbs + std::size_t(b);
+        const double step = segs[i].tet < 0 ? 0.0 : medium_.extinction(segs[i].tet, b) * std::max(0.0, segs[i].t1 - segs[i].t0);
+        eye_T[k] = running[b];
+        seg_T[k] = std::exp(-step);
+        running[b] *= seg_T[k];
+      }
   }
   // Step 2: barycentrics at both ends of each scattering segment (shared by every node): the
   // interpolated light depth is affine in s inside a tet.
@@ -445,14 +462,14 @@ BandSpectrum ViewDirect::in_scatter_path(const glm::dvec3& o, const glm::dvec3& 
       for (const std::uint32_t n : scatter_nodes_) node_segment(n, i);
       continue;
     }
-    if (far_.has_field(t)) add_far_field(segs[i], &lam[i * 8], &lam[i * 8 + 4], &tau[i * nbs], sum);
+    if (far_.has_field(t)) add_far_field(segs[i], &lam[i * 8], &lam[i * 8 + 4], &eye_T[i * nbs], &seg_T[i * nbs], sum);
     for (const std::uint32_t n : far_.near_nodes(t)) node_segment(n, i);
   }
   return sum;
 }
 
-void ViewDirect::add_far_field(const PathSegment& seg, const double* l0, const double* l1, const double* tau0,
-                               BandSpectrum& sum) const {
+void ViewDirect::add_far_field(const PathSegment& seg, const double* l0, const double* l1, const double* eye_T,
+                               const double* seg_T, BandSpectrum& sum) const {
   // The source sigma_s/(4 pi) F(x) along the segment is quadratic in u = (s - t0) / l (F is P2
   // in the barycentrics, which are affine in s): F = F0 L0(u) + Fm Lm(u) + F1 L1(u) with the
   // Lagrange basis of u = 0, 1/2, 1, and the segment gives
@@ -481,16 +498,16 @@ void ViewDirect::add_far_field(const PathSegment& seg, const double* l0, const d
       m2 = 1.0 / 3.0 - tau / 4.0 + t2 / 10.0 - t3 / 36.0 + t4 / 168.0 - t5 / 960.0;
     } else {
       // The recurrence m_k = (k m_{k-1} - e^{-tau}) / tau (relative error ~ k! eps / tau^k:
-      // < 1e-11 here).
-      const double e = std::exp(-tau), inv = 1.0 / tau;
-      m0 = -std::expm1(-tau) * inv;
+      // < 1e-11 here; 1 - e^{-tau} loses eps / tau < 1e-14).
+      const double e = seg_T[b], inv = 1.0 / tau;
+      m0 = (1.0 - e) * inv;
       m1 = (m0 - e) * inv;
       m2 = (2.0 * m1 - e) * inv;
     }
     const double f0 = far_.eval_basis(seg.tet, b, phi0), fm = far_.eval_basis(seg.tet, b, phim),
                  f1 = far_.eval_basis(seg.tet, b, phi1);
     const double integral = f0 * (2.0 * m2 - 3.0 * m1 + m0) + fm * 4.0 * (m1 - m2) + f1 * (2.0 * m2 - m1);
-    sum[b] += std::exp(-tau0[b]) * sig * kIsotropicPhase * len * integral;
+    sum[b] += eye_T[b] * sig * kIsotropicPhase * len * integral;
   }
 }
 

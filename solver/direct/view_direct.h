@@ -83,8 +83,9 @@ private:
     bool lit = false;
   };
   // The far field's single scattering along one segment (closed form), added to sum.
-  void add_far_field(const PathSegment& seg, const double* lambda0, const double* lambda1, const double* tau0,
-                     BandSpectrum& sum) const;
+  // eye_T, seg_T: per band, the eye's transmittance to the segment's start and across it.
+  void add_far_field(const PathSegment& seg, const double* lambda0, const double* lambda1, const double* eye_T,
+                     const double* seg_T, BandSpectrum& sum) const;
   // Barycentric coordinates of p in tet t.
   void barycentric(std::int32_t t, const glm::dvec3& p, double* lambda) const;
   // Transmittance node -> x per band (x in tet t with barycentrics lambda).
