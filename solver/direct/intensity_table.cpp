@@ -2,6 +2,7 @@
 #include "solver/direct/intensity_table.h"
 
 #include <cmath>
+#include <numbers>
 
 #include <glm/geometric.hpp>
 
@@ -16,7 +17,17 @@ std::shared_ptr<const IntensityTable> IntensityTable::make(const lights::Photome
   const lights::PhotometricWeb& web = light.data().web;
   if (web.planes().size() != 1) return nullptr;
   const glm::dvec3 axis = glm::normalize(light.to_world(web.direction(0.0, 0.0)));
-  return std::shared_ptr<const IntensityTable>(new IntensityTable(light, axis, size));
+  auto table = std::shared_ptr<IntensityTable>(new IntensityTable(light, axis, size));
+  // The web is linear in gamma between its knots and 0 beyond its last: from the first knot
+  // after which every knot is 0, it is 0 exactly.
+  const std::vector<double>& polars = web.polars();
+  double zero_deg = polars.back();
+  for (std::size_t j = polars.size(); j-- > 0;) {
+    if (light.luminous_intensity(light.to_world(web.direction(0.0, polars[j]))) != 0) break;
+    zero_deg = polars[j];
+  }
+  table->zero_cos_ = zero_deg >= 180.0 ? -2.0 : std::cos(zero_deg * std::numbers::pi / 180.0);
+  return table;
 }
 
 IntensityTable::IntensityTable(const lights::PhotometricLight& light, const glm::dvec3& axis, int size)
@@ -38,6 +49,7 @@ IntensityTable::IntensityTable(const lights::PhotometricLight& light, const glm:
 
 double IntensityTable::operator()(const glm::dvec3& d) const {
   const double c = glm::dot(axis_, d);
+  if (c < zero_cos_) return 0.0;
   const std::vector<double>& table = c >= 0 ? upper_ : lower_;
   const double x = std::sqrt(std::max(0.0, 0.5 * (1.0 - std::abs(c)))) * scale_;
   const int i = std::min(int(x), n_ - 2);

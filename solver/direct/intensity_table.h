@@ -10,9 +10,11 @@
 // |           |         |      | the pole (and about the antipole below the equator): smooth   |
 // |           |         |      | in gamma at both poles, 0.02 deg apart or closer              |
 //
-// Exactness: where either sample around a direction is 0 (a cut-off, e.g. the upper hemisphere
-// of a downlight) the light's own function is evaluated instead, so the table never sends light
-// where the light sends none (LightDepth counts such directions as unlit-but-seen). Elsewhere
+// Exactness: beyond the polar angle from which every knot of the web is 0 (the upper hemisphere
+// of a downlight) the answer is 0, as the web's own interpolation gives; where either sample
+// around a direction is 0 otherwise (a cut-off inside the web) the light's own function is
+// evaluated, so the table never sends light where the light sends none (LightDepth counts such
+// directions as unlit-but-seen). Elsewhere
 // the blend of a web that is piecewise linear in gamma over 5-degree steps differs from it by
 // < 1e-5 of the peak (tests/solver/direct/intensity_table_test.cpp). Webs with more than one
 // C plane are not tabulated (make() gives none): their exact interpolation stays.
@@ -39,6 +41,7 @@ private:
   const lights::PhotometricLight& light_;
   glm::dvec3 axis_{0};             // unit, the web's pole in world coordinates
   int n_ = 0;                      // samples per hemisphere
+  double zero_cos_ = -2;           // cos gamma at and beyond which the web is 0 (every knot), or -2
   double scale_ = 0;               // (n - 1) / t_max
   std::vector<double> upper_, lower_;  // cd at t = i / scale_ from the pole, from the antipole
 };
