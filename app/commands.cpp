@@ -19,6 +19,7 @@
 #include "mesh/stage/mesh_stage.h"
 #include "projection/projection_metrics.h"
 #include "projection/projection_stage.h"
+#include "solver/stage/auto_method.h"
 #include "solver/stage/solve_stage.h"
 #include "solver/optics/report.h"
 
@@ -230,10 +231,13 @@ std::optional<solver::SolutionFile> load_solution(const Case& c, const mesh::Mes
   if (s.mesh_fingerprint != solver::mesh_fingerprint(m.mesh))
     throw Error(ErrorCategory::InputFile, "solution.h5 was solved on another mesh than mesh.h5: re-run 'vst solve'",
                 {path.string()});
-  if (s.solution.method() != to_string(c.solver.method))
+  // "auto" asks for what the solve stage chose for this mesh and medium (auto_method.h).
+  const SolverMethod asked = solver::choose_method(c, m).method;
+  if (s.solution.method() != to_string(asked))
     throw Error(ErrorCategory::InputFile,
                 "solution.h5 was made with method '" + s.solution.method() + "' but the case asks for '" +
-                    to_string(c.solver.method) + "': re-run 'vst solve'",
+                    to_string(asked) + (c.solver.method == SolverMethod::Auto ? "' (method auto)" : "'") +
+                    ": re-run 'vst solve'",
                 {path.string()});
   return s;
 }

@@ -35,11 +35,13 @@ ResourceEstimate estimate_resources(const Case& c) {
   e.largest = "the tet mesh (mesh.max_tet_volume)";
   double solution_bytes = 0;
   if (c.solver.method != SolverMethod::None) {
-    const double K = c.solver.method == SolverMethod::Dom ? double((c.solver.sh_order + 1) * (c.solver.sh_order + 1)) : 1.0;
+    // "auto" may choose DOM (the larger of the two): estimated as DOM.
+    const bool dom = c.solver.method == SolverMethod::Dom || c.solver.method == SolverMethod::Auto;
+    const double K = dom ? double((c.solver.sh_order + 1) * (c.solver.sh_order + 1)) : 1.0;
     solution_bytes = e.tets * bands * K * 8 * frames;
     if (solution_bytes > best)
       best = solution_bytes, e.largest = "the stored solution (mesh.max_tet_volume, solver.sh_order)";
-    if (c.solver.method == SolverMethod::Dom) {
+    if (dom) {
       const double dom = e.tets * c.solver.quadrature.nominal_directions() * bands * 8;
       solution_bytes += dom;
       if (dom > best) best = dom, e.largest = "the DOM angular field (solver.quadrature, mesh.max_tet_volume)";

@@ -151,7 +151,7 @@ struct MediumSettings {
 
 // [solver] (the choices are typed: core/solver_settings.h)
 struct SolverSettings {
-  SolverMethod method = SolverMethod::Zone;  // zone | dom | montecarlo | none
+  SolverMethod method = SolverMethod::Auto;  // auto | zone | dom | montecarlo | none (auto: solver/stage/auto_method.h)
   BandMode bands = BandMode::Rgb;            // rgb | grey | spectral
   int spectral_bands = 16;                   // number of bands over 380..780 nm in spectral mode
   double tolerance = 1e-6;                   // -, relative residual of the transport solve

@@ -7,7 +7,8 @@ namespace vst {
 namespace {
 
 // Table order is the order the reader lists the accepted values in its error message.
-constexpr std::array<Spelling<SolverMethod>, 4> kMethods{{{SolverMethod::Zone, "zone"},
+constexpr std::array<Spelling<SolverMethod>, 5> kMethods{{{SolverMethod::Auto, "auto"},
+                                                          {SolverMethod::Zone, "zone"},
                                                           {SolverMethod::Dom, "dom"},
                                                           {SolverMethod::MonteCarlo, "montecarlo"},
                                                           {SolverMethod::None, "none"}}};

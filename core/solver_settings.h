@@ -15,7 +15,8 @@
 
 namespace vst {
 
-enum class SolverMethod { Zone, Dom, MonteCarlo, None };  // "zone", "dom", "montecarlo", "none"
+// "auto" (solver/stage/auto_method.h) is resolved to Zone or Dom before a solve.
+enum class SolverMethod { Auto, Zone, Dom, MonteCarlo, None };  // "auto", "zone", "dom", "montecarlo", "none"
 enum class BandMode { Rgb, Spectral, Grey };              // "rgb", "spectral", "grey"
 enum class DomScheme { Step, Exponential };               // "step", "exponential" (solver/dom/sweep.h)
 enum class DomAcceleration { Gmres, None };               // "gmres", "none" (plain source iteration)

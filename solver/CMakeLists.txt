@@ -40,7 +40,7 @@ add_library(vst_solver_frame STATIC ${CMAKE_CURRENT_SOURCE_DIR}/stage/frame_prob
             ${CMAKE_CURRENT_SOURCE_DIR}/stage/solution_file.cpp ${CMAKE_CURRENT_SOURCE_DIR}/stage/solve_key.cpp
             ${CMAKE_CURRENT_SOURCE_DIR}/stage/earlier_solution.cpp)
 target_link_libraries(vst_solver_frame PUBLIC vst_solver_transport vst_mesh_io PRIVATE vst_warnings hdf5::hdf5)
-add_library(vst_solver_stage STATIC ${CMAKE_CURRENT_SOURCE_DIR}/stage/solve_stage.cpp)
+add_library(vst_solver_stage STATIC ${CMAKE_CURRENT_SOURCE_DIR}/stage/solve_stage.cpp ${CMAKE_CURRENT_SOURCE_DIR}/stage/auto_method.cpp)
 target_link_libraries(vst_solver_stage PUBLIC vst_solver_frame PRIVATE ${VST_SOLVER_METHODS} vst_warnings spdlog::spdlog fmt::fmt)
 foreach(m ${VST_SOLVER_METHODS})
   string(REPLACE "vst_solver_" "" m ${m})

@@ -105,7 +105,7 @@ Reference reference_image(const Case& c, const ValidationScene& scene) {
 
 Evaluation corridor_cross_method_image(const Case& case_in) {
   const Case c = small_view(case_in);
-  if (c.solver.method != SolverMethod::Zone && c.solver.method != SolverMethod::Dom)
+  if (c.solver.method != SolverMethod::Zone && c.solver.method != SolverMethod::Dom && c.solver.method != SolverMethod::Auto)
     throw Error(ErrorCategory::CaseFile, "corridor_cross_method_image compares solver.method = zone or dom", c.solver.where);
   const ValidationScene scene(c);
 

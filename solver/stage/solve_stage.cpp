@@ -8,6 +8,7 @@
 #include <spdlog/spdlog.h>
 
 #include "core/error.h"
+#include "solver/stage/auto_method.h"
 #include "solver/stage/earlier_solution.h"
 #include "solver/stage/frame_problem.h"
 #include "solver/stage/solve_key.h"
@@ -217,8 +218,11 @@ void set_provenance(const Case& c, const mesh::MeshFile& file, SolutionFile& out
 
 }  // namespace
 
-SolutionFile solve_frames(const Case& c, const mesh::MeshFile& file, ProgressSink* progress, double frame_time) {
+SolutionFile solve_frames(const Case& case_in, const mesh::MeshFile& file, ProgressSink* progress, double frame_time) {
+  const MethodChoice choice = choose_method(case_in, file);
+  const Case c = with_method(case_in, choice);
   check_method(c);
+  if (!choice.reason.empty()) spdlog::info("{}", choice.reason);
   std::vector<std::size_t> frames;
   const std::size_t nf = std::max<std::size_t>(1, file.medium_times.size());
   for (std::size_t f = 0; f < nf; ++f) frames.push_back(f);
@@ -230,6 +234,7 @@ SolutionFile solve_frames(const Case& c, const mesh::MeshFile& file, ProgressSin
   }
   out.solution.validate();
   set_provenance(c, file, out);
+  if (!choice.reason.empty()) out.provenance["method_choice"] = choice.reason;
   return out;
 }
 
@@ -269,10 +274,13 @@ bool holds(const SolutionFile& s, double t) {
 
 }  // namespace
 
-SolveReport run_solver_stage(const Case& c, const mesh::MeshFile& file, const fs::path& out_dir, ProgressSink* progress,
-                             const SolveRequest& request, SolutionFile* result) {
+SolveReport run_solver_stage(const Case& case_in, const mesh::MeshFile& file, const fs::path& out_dir,
+                             ProgressSink* progress, const SolveRequest& request, SolutionFile* result) {
   const auto t0 = std::chrono::steady_clock::now();
+  const MethodChoice choice = choose_method(case_in, file);
+  const Case c = with_method(case_in, choice);
   check_method(c);
+  if (!choice.reason.empty()) spdlog::info("{}", choice.reason);
   const fs::path h5 = out_dir / "solution.h5";
   std::vector<std::size_t> wanted;
   if (request.frame) {
@@ -303,6 +311,7 @@ SolveReport run_solver_stage(const Case& c, const mesh::MeshFile& file, const fs
                  times_text(times_of(s)), holds(s, frame_time(file, wanted[0])) ? "solving again" : "adding",
                  frame_time(file, wanted[0]));
   set_provenance(c, file, s);
+  if (!choice.reason.empty()) s.provenance["method_choice"] = choice.reason;
   for (std::size_t f : todo) {
     SolvedFrame solved = solve_frame(c, file, f, progress);
     // What `vst project` will read back, for `vst run` to project too (solution_file.h).

@@ -134,7 +134,7 @@ TEST(Case, OutputCompressionIsADeflateLevel) {
 
 TEST(SolverSettings, EveryEnumKeyParses) {
   const Case d = parse_case(kMinimal, "ok.toml");
-  EXPECT_EQ(d.solver.method, SolverMethod::Zone);
+  EXPECT_EQ(d.solver.method, SolverMethod::Auto);
   EXPECT_EQ(d.solver.bands, BandMode::Rgb);
   EXPECT_EQ(d.solver.scheme, DomScheme::Exponential);
   EXPECT_EQ(d.solver.acceleration, DomAcceleration::Gmres);
@@ -174,7 +174,7 @@ TEST(SolverSettings, UnknownValueIsRefusedAtItsLine) {
     SCOPED_TRACE(key);
     expect_case_error(kMinimal + "[solver]\n" + key + " = \"step_exp\"\n", 6, "solver." + std::string(key));
   }
-  expect_case_error(kMinimal + "[solver]\nmethod = \"Zone\"\n", 6, "\"Zone\" is not one of \"zone\", \"dom\"");
+  expect_case_error(kMinimal + "[solver]\nmethod = \"Zone\"\n", 6, "\"Zone\" is not one of \"auto\", \"zone\", \"dom\"");
   expect_case_error(kMinimal + "[solver]\nscheme = \"upwind\"\n", 6, "\"step\", \"exponential\"");
   expect_case_error(kMinimal + "[solver]\nquadrature = \"S9\"\n", 6, "quadrature 'S9': expected S2..S16");
   expect_case_error(kMinimal + "[solver]\nmethod = 3\n", 6, "expected a string");

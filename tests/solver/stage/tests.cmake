@@ -9,3 +9,6 @@ target_link_libraries(stage_solution_file_test PRIVATE hdf5::hdf5)  # crafts flo
 # Frames one at a time: --frame, a solve cut short and resumed, settings that must not mix.
 vst_test(stage_solve_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/solve_stage_test.cpp
          LIBS vst_test_direct_scenes vst_solver_stage LABELS unit)
+# [solver] method = "auto": which method a scene gets.
+vst_test(stage_auto_method_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/auto_method_test.cpp
+         LIBS vst_test_direct_scenes vst_solver_stage LABELS unit)
