@@ -230,6 +230,7 @@ SolutionFile solve_frames(const Case& case_in, const mesh::MeshFile& file, Progr
   SolutionFile out;
   for (std::size_t f : frames) {
     SolvedFrame s = solve_frame(c, file, f, progress);
+    if (!choice.reason.empty()) s.report.left_out.insert(s.report.left_out.begin(), choice.reason);
     put_frame(out, std::move(s.frame), std::move(s.report), s.shape, s.band_names);
   }
   out.solution.validate();
@@ -314,6 +315,7 @@ SolveReport run_solver_stage(const Case& case_in, const mesh::MeshFile& file, co
   if (!choice.reason.empty()) s.provenance["method_choice"] = choice.reason;
   for (std::size_t f : todo) {
     SolvedFrame solved = solve_frame(c, file, f, progress);
+    if (!choice.reason.empty()) solved.report.left_out.insert(solved.report.left_out.begin(), choice.reason);
     // What `vst project` will read back, for `vst run` to project too (solution_file.h).
     round_to_stored_precision(solved.frame);
     report.solved.push_back(solved.frame.time);
