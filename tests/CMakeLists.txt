@@ -35,6 +35,12 @@ function(vst_test name)
   target_compile_definitions(${name} PRIVATE
     VST_SHARED_DIR="${VST_SHARED_DIR}" VST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     VST_BINARY="$<TARGET_FILE:vst>")
+  if(VST_SANITIZE)
+    # The sanitizer tree (.ci/sanitize) builds every unit and regression test: a test's own
+    # code (assertions, fixtures) unoptimised compiles in 0.6x the time of -O1 (measured
+    # 6.4 -> 4.1 s and 7.1 -> 3.7 s under ASan + UBSan), while the code it tests keeps -O1.
+    target_compile_options(${name} PRIVATE -O0)
+  endif()
   if(T_LABELS MATCHES "unit|regression")
     add_dependencies(vst_unit_regression_tests ${name})
   elseif(T_LABELS MATCHES "validation" AND NOT T_LABELS MATCHES "slow")
