@@ -87,6 +87,29 @@ void ViewDirect::barycentric(std::int32_t t, const glm::dvec3& p, double* lambda
   lambda[0] = 1.0 - lambda[1] - lambda[2] - lambda[3];
 }
 
+void ViewDirect::seen_depth(std::size_t n, std::int32_t tet, const double* l0, const double* l1, double* g0, double* g1,
+                            double* g_mean, double& w0, double& w1) const {
+  const auto& tv = mesh_.tets[std::size_t(tet)];
+  const int nb = num_bands();
+  w0 = w1 = 0;
+  int seen = 0;
+  for (int b = 0; b < nb; ++b) g0[b] = g1[b] = g_mean[b] = 0;  // (nb entries: zeroing all 64 cost 2 %)
+  for (int k = 0; k < 4; ++k) {
+    if (depth_.blocked(n, tv[std::size_t(k)])) continue;
+    ++seen;
+    const double* gv = depth_.mean_extinction(n, tv[std::size_t(k)]);
+    const double a0 = l0[k] > kWeightFloor ? l0[k] : 0.0, a1 = l1[k] > kWeightFloor ? l1[k] : 0.0;
+    w0 += a0;
+    w1 += a1;
+    for (int b = 0; b < nb; ++b) {
+      g0[b] += a0 * gv[b];
+      g1[b] += a1 * gv[b];
+      g_mean[b] += gv[b];
+    }
+  }
+  for (int b = 0; b < nb; ++b) g_mean[b] /= std::max(seen, 1);
+}
+
 bool ViewDirect::emitted(std::size_t n, const glm::dvec3& wi, double* value) const {
   const LightNode& node = depth_.nodes()[n];
   return node_intensity(node, lights_[node.light], wi, num_bands(), value);
@@ -123,22 +146,9 @@ bool ViewDirect::light_transmittance(std::size_t n, const ScenePoint& x, const d
     if (!(plane[0] * (x.position.x - node.position.x) + plane[1] * (x.position.y - node.position.y) +
               plane[2] * (x.position.z - node.position.z) > 0))
       return false;
-    double wsum = 0, g[optics::kMaxBands], g_mean[optics::kMaxBands];
-    for (int b = 0; b < nb; ++b) g[b] = g_mean[b] = 0;
-    int seen = 0;
-    for (int k = 0; k < 4; ++k) {
-      if (depth_.blocked(n, v[std::size_t(k)])) continue;
-      ++seen;
-      const double* gv = depth_.mean_extinction(n, v[std::size_t(k)]);
-      const double a = lambda[k] > kWeightFloor ? lambda[k] : 0.0;
-      wsum += a;
-      for (int b = 0; b < nb; ++b) {
-        g[b] += a * gv[b];
-        g_mean[b] += gv[b];
-      }
-    }
-    for (int b = 0; b < nb; ++b)
-      T[b] = std::exp(-(wsum > kWeightFloor ? g[b] / wsum : g_mean[b] / std::max(seen, 1)) * r);
+    double g[optics::kMaxBands], g_same[optics::kMaxBands], g_mean[optics::kMaxBands], w = 0, w_same = 0;
+    seen_depth(n, x.tet, lambda, lambda, g, g_same, g_mean, w, w_same);
+    for (int b = 0; b < nb; ++b) T[b] = std::exp(-(w > kWeightFloor ? g[b] / w : g_mean[b]) * r);
     return true;
   }
   for (int b = 0; b < nb; ++b) {
@@ -210,33 +220,31 @@ BandSpectrum ViewDirect::in_scatter_path(const glm::dvec3& o, const glm::dvec3& 
   thread_local std::vector<NodeRay> node_rays;
   tau.assign(segs.size() * nbs, 0.0);
   scatters.assign(segs.size(), 0);
-  double acc[optics::kMaxBands] = {};
+  // The far field's segments also need the eye's transmittance to their start and across
+  // them: one exponential per segment and band, the starts by running product (instead of three
+  // per far-field segment: 7 % of a view).
+  const bool far = !far_.empty();
+  if (far) {
+    eye_T.resize(segs.size() * nbs);
+    seg_T.resize(segs.size() * nbs);
+  }
+  double acc[optics::kMaxBands], running[optics::kMaxBands];
+  for (int b = 0; b < nb; ++b) acc[b] = 0, running[b] = 1;
   for (std::size_t i = 0; i < segs.size(); ++i) {
     const PathSegment& g = segs[i];
     const double l = std::max(0.0, g.t1 - g.t0);
     for (int b = 0; b < nb; ++b) {
-      tau[i * nbs + std::size_t(b)] = acc[b];
-      if (g.tet < 0) continue;
-      acc[b] += medium_.extinction(g.tet, b) * l;
-      if (l > 0 && medium_.sigma_s(g.tet, b) > 0) scatters[i] = 1;
-    }
-  }
-  // The far field's segments need the eye's transmittance to their start and across them: one
-  // exponential per segment and band, the starts by running product (instead of three per
-  // far-field segment: 7 % of a view).
-  if (!far_.empty()) {
-    eye_T.resize(segs.size() * nbs);
-    seg_T.resize(segs.size() * nbs);
-    double running[optics::kMaxBands];
-    for (int b = 0; b < nb; ++b) running[b] = 1.0;
-    for (std::size_t i = 0; i < segs.size(); ++i)
-      for (int b = 0; b < nb; ++b) {
-        const std::size_t k = i * nbs + std::size_t(b);
-        const double step = segs[i].tet < 0 ? 0.0 : medium_.extinction(segs[i].tet, b) * std::max(0.0, segs[i].t1 - segs[i].t0);
+      const std::size_t k = i * nbs + std::size_t(b);
+      const double step = g.tet < 0 ? 0.0 : medium_.extinction(g.tet, b) * l;
+      tau[k] = acc[b];
+      acc[b] += step;
+      if (g.tet >= 0 && l > 0 && medium_.sigma_s(g.tet, b) > 0) scatters[i] = 1;
+      if (far) {
         eye_T[k] = running[b];
         seg_T[k] = std::exp(-step);
         running[b] *= seg_T[k];
       }
+    }
   }
   // Step 2: barycentrics at both ends of each scattering segment (shared by every node): the
   // interpolated light depth is affine in s inside a tet.
@@ -310,26 +318,8 @@ BandSpectrum ViewDirect::in_scatter_path(const glm::dvec3& o, const glm::dvec3& 
       // ends (affine in s); their ratio is g at a point. Where no seen vertex has weight on the
       // segment (it runs along the blocked vertices' face), the mean of the seen vertices.
       double w0 = 1, w1 = 1;
-      double g_mean[optics::kMaxBands];  // (only nb entries are set: zeroing all 64 cost 2 %)
-      if (!in_tet) {
-        w0 = w1 = 0;
-        int seen = 0;
-        for (int bd = 0; bd < nb; ++bd) g0[bd] = g1[bd] = g_mean[bd] = 0;
-        for (int k = 0; k < 4; ++k) {
-          if (depth_.blocked(n, tv[std::size_t(k)])) continue;
-          ++seen;
-          const double* gv = depth_.mean_extinction(n, tv[std::size_t(k)]);
-          const double a0 = l0[k] > kWeightFloor ? l0[k] : 0.0, a1 = l1[k] > kWeightFloor ? l1[k] : 0.0;
-          w0 += a0;
-          w1 += a1;
-          for (int bd = 0; bd < nb; ++bd) {
-            g0[bd] += a0 * gv[bd];
-            g1[bd] += a1 * gv[bd];
-            g_mean[bd] += gv[bd];
-          }
-        }
-        for (int bd = 0; bd < nb; ++bd) g_mean[bd] /= std::max(seen, 1);
-      }
+      double g_mean[optics::kMaxBands];
+      if (!in_tet) seen_depth(n, seg.tet, l0, l1, g0, g1, g_mean, w0, w1);
       // The lit part of the segment: where it is on the plane's seen side (one crossing).
       double v0 = s0, v1 = s1;
       if (plane) {

@@ -92,6 +92,12 @@ private:
   // Returns false (T = 0) where every weighted vertex is blocked.
   bool light_transmittance(std::size_t node, const ScenePoint& x, const double* lambda, const glm::dvec3& wi, double r,
                            double* T) const;
+  // The seen vertices of tet for node n (light_depth.h) at two barycentric points l0, l1
+  // (weights <= 1e-12 count 0): their weights w0, w1 and weighted sums g0, g1 of the path-mean
+  // extinction per band, whose ratio is g at the point, and their plain mean g_mean (for a
+  // point where no seen vertex has weight).
+  void seen_depth(std::size_t node, std::int32_t tet, const double* l0, const double* l1, double* g0, double* g1,
+                  double* g_mean, double& w0, double& w1) const;
   // What node n sends towards x along -wi, before transmittance and 1/r^2 (cd per band).
   bool emitted(std::size_t node, const glm::dvec3& wi, double* value) const;
 

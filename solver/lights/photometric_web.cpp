@@ -125,9 +125,13 @@ std::size_t PhotometricWeb::polar_interval(double theta) const {
   return j;
 }
 
+double PhotometricWeb::polar_angle(const glm::dvec3& d) const {
+  return std::acos(std::clamp(glm::dot(d, axes_of(system_).pole), -1.0, 1.0)) / kDeg;
+}
+
 glm::dvec2 PhotometricWeb::angles(const glm::dvec3& d) const {
   Axes a = axes_of(system_);
-  double theta = std::acos(std::clamp(glm::dot(d, a.pole), -1.0, 1.0)) / kDeg;
+  double theta = polar_angle(d);
   double phi = std::atan2(glm::dot(d, a.side), glm::dot(d, a.ref)) / kDeg;  // (-180, 180]
   if (periodic_ && phi < 0) phi += 360.0;
   return {phi, theta};
@@ -172,17 +176,8 @@ bool PhotometricWeb::locate(double phi, double theta, std::size_t* plane, double
 }
 
 double PhotometricWeb::intensity(const glm::dvec3& d) const {
-  if (planes_.size() == 1) {
-    // Rotationally symmetric: the polar angle alone (no azimuth, no atan2); the same
-    // interpolation as below, where s = 0.
-    const double theta = std::acos(std::clamp(glm::dot(d, axes_of(system_).pole), -1.0, 1.0)) / kDeg;
-    if (theta < polars_.front() - kEps || theta > polars_.back() + kEps) return 0.0;
-    const double th = std::clamp(theta, polars_.front(), polars_.back());
-    const std::size_t q = polar_interval(th);
-    const double t = (th - polars_[q]) / (polars_[q + 1] - polars_[q]);
-    return (1 - t) * cd_[0][q] + t * cd_[0][q + 1];
-  }
-  glm::dvec2 a = angles(d);
+  // A rotationally symmetric web needs no azimuth (locate ignores it there): no arctangent.
+  const glm::dvec2 a = planes_.size() == 1 ? glm::dvec2(0.0, polar_angle(d)) : angles(d);
   std::size_t p, q;
   double s, t;
   if (!locate(a.x, a.y, &p, &s, &q, &t)) return 0.0;

@@ -66,6 +66,7 @@ private:
     double flux;
   };
   bool locate(double phi, double theta, std::size_t* plane, double* s, std::size_t* polar, double* t) const;
+  double polar_angle(const glm::dvec3& local_direction) const;  // degrees from the pole
   // The polar interval j with polars_[j] <= theta < polars_[j + 1] (theta within the table),
   // as std::upper_bound finds it: a division where the angles are evenly spaced.
   std::size_t polar_interval(double theta) const;

@@ -3,40 +3,16 @@
 
 #include <cmath>
 #include <cstdio>
-#include <limits>
-
-#include <glm/common.hpp>
-#include <map>
-#include <tuple>
 
 #include "solver/direct/medium_optics.h"
 #include "solver/optics/bands.h"
 #include "solver/stage/solve_stage.h"
 #if VST_HAVE_ZONE
 #include "solver/zone/zone_solver.h"
+#include "solver/zone/zones.h"
 #endif
 
 namespace vst::solver {
-namespace {
-
-// The zone solver's gas zones (zones.cpp): zone_size cells, from the mesh's lower corner,
-// that hold the centroid of a tet with beta > 0 in some band.
-std::size_t gas_zone_count(const mesh::TetMesh& m, const direct::MediumOptics& medium, double zone_size) {
-  if (medium.is_vacuum() || m.points.empty()) return 0;
-  glm::dvec3 lo(std::numeric_limits<double>::infinity());
-  for (const auto& x : m.points) lo = glm::min(lo, x);
-  std::map<std::tuple<std::int64_t, std::int64_t, std::int64_t>, char> cells;
-  for (std::size_t t = 0; t < m.num_tets(); ++t) {
-    bool any = false;
-    for (int b = 0; b < medium.num_bands() && !any; ++b) any = medium.extinction(std::int32_t(t), b) > 0;
-    if (!any) continue;
-    const glm::dvec3 c = (m.tet_centroid(t) - lo) / zone_size;
-    cells.emplace(std::make_tuple(std::int64_t(std::floor(c.x)), std::int64_t(std::floor(c.y)), std::int64_t(std::floor(c.z))), 0);
-  }
-  return cells.size();
-}
-
-}  // namespace
 
 MethodChoice choose_method(const Case& c, const mesh::MeshFile& file) {
   if (c.solver.method != SolverMethod::Auto) return {c.solver.method, ""};
@@ -57,11 +33,15 @@ MethodChoice choose_method(const Case& c, const mesh::MeshFile& file) {
       return {SolverMethod::Dom, text};
     }
   }
-  const double N = double(file.mesh.patches.size()) + double(gas_zone_count(file.mesh, medium, c.solver.zone_size));
-  const double bytes = 8.0 * N * N * (double(bands.size()) + 4.0);
-  double limit = 8e9;
 #if VST_HAVE_ZONE
-  limit = zone::zone_settings(c.solver).max_memory;
+  // The zone solver's own gas zones and matrix size; its extinction classes are at most the bands.
+  std::size_t gas = 0;
+  (void)zone::gas_zone_of_tet(file.mesh, medium, c.solver.zone_size, &gas);
+  const double N = double(file.mesh.patches.size() + gas);
+  const double bytes = zone::dense_exchange_bytes(file.mesh.patches.size() + gas, std::size_t(bands.size()));
+  const double limit = zone::zone_settings(c.solver).max_memory;
+#else
+  const double N = 0, bytes = 0, limit = 1;  // unreachable: both methods are built here
 #endif
   if (bytes > limit) {
     std::snprintf(text, sizeof text,

@@ -121,7 +121,7 @@ void note_left_out(const transport::TransportProblem& p, const ZoneSettings& st,
 // Refuses, before hours of ray shooting, a zone count whose dense matrices cannot fit: per
 // class S; during smoothing S0, H, W and the normal matrix; then the solve's A.
 void check_memory(const ZoneSettings& st, const Zones& z) {
-  const double bytes = 8.0 * double(z.N) * double(z.N) * (double(z.classes.size()) + 4.0);
+  const double bytes = dense_exchange_bytes(z.N, std::size_t(z.classes.size()));
   if (bytes > st.max_memory)
     throw Error(ErrorCategory::CaseFile,
                 "zone method: " + std::to_string(z.np) + " patches and " + std::to_string(z.ng) + " gas zones need about " +

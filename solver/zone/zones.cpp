@@ -13,39 +13,49 @@
 
 namespace vst::zone {
 
-GasZones make_gas_zones(const transport::TransportProblem& p, double zone_size) {
-  require(zone_size > 0, "make_gas_zones: zone_size must be > 0");
-  GasZones z;
-  z.bands = p.num_bands;
-  const std::size_t nt = p.num_tets(), nb = std::size_t(p.num_bands);
-  z.zone_of_tet.assign(nt, -1);
-  if (p.medium->is_vacuum() || nt == 0) return z;
-
+std::vector<std::int32_t> gas_zone_of_tet(const mesh::TetMesh& m, const direct::MediumOptics& medium, double zone_size,
+                                          std::size_t* count) {
+  require(zone_size > 0, "gas_zone_of_tet: zone_size must be > 0");
+  const std::size_t nt = m.num_tets();
+  std::vector<std::int32_t> zone(nt, -1);
+  *count = 0;
+  if (medium.is_vacuum() || nt == 0) return zone;
   // Cell of each tet with beta > 0, keyed by integer cell coordinates from the mesh's lower
   // corner (a std::map keeps the zone numbering independent of hashing).
   glm::dvec3 lo(std::numeric_limits<double>::infinity());
-  for (const auto& x : p.mesh->points) lo = glm::min(lo, x);
-  std::map<std::tuple<std::int64_t, std::int64_t, std::int64_t>, std::int32_t> cell_zone;
-  std::vector<std::tuple<std::int64_t, std::int64_t, std::int64_t>> key_of_tet(nt);
+  for (const auto& x : m.points) lo = glm::min(lo, x);
+  using Key = std::tuple<std::int64_t, std::int64_t, std::int64_t>;
+  std::map<Key, std::int32_t> cell_zone;
+  std::vector<Key> key_of_tet(nt);
   std::vector<char> active(nt, 0);
   for (std::size_t t = 0; t < nt; ++t) {
     bool any = false;
-    for (int b = 0; b < p.num_bands; ++b) any = any || p.medium->extinction(std::int32_t(t), b) > 0;
+    for (int b = 0; b < medium.num_bands(); ++b) any = any || medium.extinction(std::int32_t(t), b) > 0;
     if (!any) continue;
     active[t] = 1;
-    const glm::dvec3 c = (p.mesh->tet_centroid(t) - lo) / zone_size;
+    const glm::dvec3 c = (m.tet_centroid(t) - lo) / zone_size;
     key_of_tet[t] = {std::int64_t(std::floor(c.x)), std::int64_t(std::floor(c.y)), std::int64_t(std::floor(c.z))};
     cell_zone.emplace(key_of_tet[t], 0);
   }
   std::int32_t next = 0;
   for (auto& [key, id] : cell_zone) id = next++;
-  z.tets.resize(std::size_t(next));
   for (std::size_t t = 0; t < nt; ++t)
-    if (active[t]) {
-      const std::int32_t g = cell_zone[key_of_tet[t]];
-      z.zone_of_tet[t] = g;
-      z.tets[std::size_t(g)].push_back(std::int32_t(t));
-    }
+    if (active[t]) zone[t] = cell_zone[key_of_tet[t]];
+  *count = std::size_t(next);
+  return zone;
+}
+
+GasZones make_gas_zones(const transport::TransportProblem& p, double zone_size) {
+  require(zone_size > 0, "make_gas_zones: zone_size must be > 0");
+  GasZones z;
+  z.bands = p.num_bands;
+  const std::size_t nt = p.num_tets(), nb = std::size_t(p.num_bands);
+  std::size_t count = 0;
+  z.zone_of_tet = gas_zone_of_tet(*p.mesh, *p.medium, zone_size, &count);
+  if (count == 0) return z;
+  z.tets.resize(count);
+  for (std::size_t t = 0; t < nt; ++t)
+    if (z.zone_of_tet[t] >= 0) z.tets[std::size_t(z.zone_of_tet[t])].push_back(std::int32_t(t));
 
   const std::size_t ng = z.tets.size();
   z.V.assign(ng, 0.0);

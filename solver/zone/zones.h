@@ -43,6 +43,16 @@ struct GasZones {
 // Clusters the tets with beta > 0 (some band) into cells of edge zone_size (m). A vacuum
 // medium gives no zones.
 GasZones make_gas_zones(const transport::TransportProblem& p, double zone_size);
+// The clustering alone: each tet's gas zone (-1: beta = 0 in every band), numbered in cell
+// order; *count gets the number of zones.
+std::vector<std::int32_t> gas_zone_of_tet(const mesh::TetMesh& m, const direct::MediumOptics& medium, double zone_size,
+                                          std::size_t* count);
+
+// Bytes of the dense matrices the zone method keeps for N zones and `classes` extinction
+// classes: per class S; during smoothing S0, H, W and the normal matrix; then the solve's A.
+inline double dense_exchange_bytes(std::size_t N, std::size_t classes) {
+  return 8.0 * double(N) * double(N) * (double(classes) + 4.0);
+}
 
 // Boundary faces of each patch (ascending) and their areas, for sampling ray origins.
 struct PatchFaces {
