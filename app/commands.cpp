@@ -17,6 +17,7 @@
 #include "mesh/geometry/boundary.h"
 #include "mesh/io/grid_file.h"
 #include "mesh/stage/mesh_stage.h"
+#include "solver/direct/grading_lights.h"
 #include "projection/projection_metrics.h"
 #include "projection/projection_stage.h"
 #include "solver/stage/auto_method.h"
@@ -130,7 +131,7 @@ int cmd_mesh(const Options& o) {
   const fs::path out = output_dir(o, c);
   check_overwrite(o, c, out / "mesh.h5");
   ConsoleProgress progress(o.quiet);
-  mesh::run_mesh_stage(c, out, &progress);
+  mesh::run_mesh_stage(c, out, &progress, direct::grading_lights(c));
   return 0;
 }
 
@@ -340,7 +341,7 @@ int cmd_run(const Options& o) {
   }
   ConsoleProgress progress(o.quiet);
   std::optional<mesh::MeshFile> reused = o.resume ? resumable_mesh(o, c, out) : std::nullopt;
-  if (!reused) mesh::run_mesh_stage(c, out, &progress);
+  if (!reused) mesh::run_mesh_stage(c, out, &progress, direct::grading_lights(c));
   if (o.until == "mesh") {
     spdlog::info("stopped after the mesh stage (--until mesh)");
     return 0;

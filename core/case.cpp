@@ -99,6 +99,7 @@ MeshSettings read_mesh(TableReader r) {
   m.mass_extinction = r.positive("mass_extinction", m.mass_extinction);
   m.mapping_tolerance = r.in_range("mapping_tolerance", m.mapping_tolerance, 1e-12, 0.01);
   m.tetgen_time_limit = r.non_negative("tetgen_time_limit", m.tetgen_time_limit);
+  m.light_grading = r.in_range("light_grading", m.light_grading, 0.0, 10.0);
   r.finish();
   return m;
 }

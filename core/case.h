@@ -36,6 +36,10 @@ struct MeshSettings {
                                     //    for refinement only (optics come from the solver)
   double mapping_tolerance = 0.01;  // -, bound on the relative error of the medium mapping
   double tetgen_time_limit = 0;     // s, wall-clock bound on TetGen; 0 = automatic (tetrahedralise.h)
+  double light_grading = 0.35;      // -, near point-like lights a patch of edge s at distance d
+                                    //    (angle theta, relative intensity i) keeps
+                                    //    s^2 cos(theta) i <= light_grading^2 d^2; 0 = off
+                                    //    (mesh/geometry/light_grading.h)
   SourceLocation where;
 };
 

@@ -8,7 +8,9 @@
 // slivers — pieces under a quarter of the cell area, cut off by the surface's outline — are
 // merged into the neighbour of the same surface they share the longest border with.
 // Surfaces are never mixed, so regions (signs, openings, luminaire faces) and every material
-// keep patches of their own.
+// keep patches of their own. Near point-like lights a grid cell is split into quadrants, again
+// and again, while light_grading.h's rule asks for it (the quadrant holding a face's centroid
+// is its cell); the sliver test then uses the face's own (sub)cell area.
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -19,6 +21,7 @@
 #include <glm/geometric.hpp>
 
 #include "core/error.h"
+#include "mesh/geometry/light_grading.h"
 #include "mesh/geometry/tetrahedralise.h"
 
 namespace vst::mesh {
@@ -26,6 +29,8 @@ namespace {
 
 // Pieces below this fraction of a grid cell's area are merged into a neighbour.
 constexpr double kSliverFraction = 0.25;
+// Quadrant levels below a grid cell: 2^-12 of a 0.5 m patch is 0.1 mm, far below any floor.
+constexpr int kMaxGradingLevels = 12;
 
 std::uint64_t edge_key(std::int32_t a, std::int32_t b) {
   if (a > b) std::swap(a, b);
@@ -70,7 +75,8 @@ struct FaceInfo {
 // Patches of one surface: grid cells split into connected pieces, slivers merged.
 std::vector<std::vector<std::int32_t>> cut_surface(const TetMesh& m, const std::vector<std::int32_t>& faces,
                                                    const std::vector<FaceInfo>& info, const BoundaryFaceGraph& graph,
-                                                   const std::vector<std::int32_t>& surface_of, double patch_size) {
+                                                   const std::vector<std::int32_t>& surface_of, double patch_size,
+                                                   const LightGrading& grading) {
   // Step 1: the grid in the surface's plane.
   glm::dvec3 n(0);
   for (auto b : faces) n += info[b].area_vector;
@@ -93,26 +99,55 @@ std::vector<std::vector<std::int32_t>> cut_surface(const TetMesh& m, const std::
     cells[k] = std::max(1, int(std::lround((hi[k] - lo[k]) / patch_size)));
     size[k] = (hi[k] - lo[k]) / cells[k];
   }
-  const double sliver_area = kSliverFraction * size[0] * size[1];
   const std::int32_t surface = surface_of[faces[0]];
-  std::unordered_map<std::int32_t, std::int32_t> cell_of;
+  const double offset = glm::dot(m.points[m.boundary_faces[faces[0]][0]], n);
+  // A face's cell: the grid cell holding its centroid, then the quadrant holding it as long as
+  // the grading rule splits (deterministic: the rule sees only the cell's rectangle).
+  std::map<std::array<std::int64_t, 4>, double> area_of_cell;  // key: grid cell, level, quadrant u, v
+  std::unordered_map<std::int32_t, std::array<std::int64_t, 4>> key_of;
   for (auto b : faces) {
     const double c[2] = {glm::dot(info[b].centroid, u), glm::dot(info[b].centroid, v)};
     int i[2];
     for (int k = 0; k < 2; ++k) i[k] = std::clamp(int(std::floor((c[k] - lo[k]) / size[k])), 0, cells[k] - 1);
-    cell_of[b] = i[0] + cells[0] * i[1];
+    double a0[2] = {lo[0] + i[0] * size[0], lo[1] + i[1] * size[1]}, w[2] = {size[0], size[1]};
+    std::array<std::int64_t, 4> key{i[0] + std::int64_t(cells[0]) * i[1], 0, 0, 0};
+    auto nearest = [&](const glm::dvec3& l) {
+      const double cu = std::clamp(glm::dot(l, u), a0[0], a0[0] + w[0]), cv = std::clamp(glm::dot(l, v), a0[1], a0[1] + w[1]);
+      return cu * u + cv * v + offset * n;
+    };
+    while (key[1] < kMaxGradingLevels && grading.must_split(std::max(w[0], w[1]), nearest, n)) {
+      ++key[1];
+      for (int k = 0; k < 2; ++k) {
+        w[k] *= 0.5;
+        const bool upper = c[k] >= a0[k] + w[k];
+        if (upper) a0[k] += w[k];
+        key[2 + k] = 2 * key[2 + k] + (upper ? 1 : 0);
+      }
+    }
+    area_of_cell[key] = w[0] * w[1];
+    key_of[b] = key;
   }
+  // Cells numbered in key order: without grading, the grid's own order.
+  std::map<std::array<std::int64_t, 4>, std::int32_t> cell_id;
+  std::vector<double> cell_area;
+  for (const auto& [key, area] : area_of_cell) {
+    cell_id[key] = std::int32_t(cell_area.size());
+    cell_area.push_back(area);
+  }
+  std::unordered_map<std::int32_t, std::int32_t> cell_of;
+  for (auto b : faces) cell_of[b] = cell_id.at(key_of.at(b));
 
   // Step 2: connected pieces of each cell, ordered by cell then first face (deterministic).
   std::vector<std::int32_t> sorted = faces;
   std::sort(sorted.begin(), sorted.end(),
             [&](auto a, auto b) { return std::pair(cell_of[a], a) < std::pair(cell_of[b], b); });
   std::unordered_map<std::int32_t, std::int32_t> piece_of;
-  std::vector<double> piece_area;
+  std::vector<double> piece_area, piece_sliver_area;
   for (auto seed : sorted) {
     if (piece_of.count(seed)) continue;
     const auto piece = std::int32_t(piece_area.size());
     piece_area.push_back(0);
+    piece_sliver_area.push_back(kSliverFraction * cell_area[std::size_t(cell_of[seed])]);
     std::vector<std::int32_t> stack{seed};
     piece_of[seed] = piece;
     while (!stack.empty()) {
@@ -138,7 +173,7 @@ std::vector<std::vector<std::int32_t>> cut_surface(const TetMesh& m, const std::
   for (;;) {
     std::int32_t smallest = -1;
     for (std::size_t p = 0; p < piece_area.size(); ++p)
-      if (find(std::int32_t(p)) == std::int32_t(p) && !stuck[p] && piece_area[p] < sliver_area &&
+      if (find(std::int32_t(p)) == std::int32_t(p) && !stuck[p] && piece_area[p] < piece_sliver_area[p] &&
           (smallest < 0 || piece_area[p] < piece_area[smallest]))
         smallest = std::int32_t(p);
     if (smallest < 0) break;
@@ -170,7 +205,7 @@ std::vector<std::vector<std::int32_t>> cut_surface(const TetMesh& m, const std::
 
 }  // namespace
 
-void build_patches(TetMesh& mesh, const BoundarySurface& boundary, const Case& c) {
+void build_patches(TetMesh& mesh, const BoundarySurface& boundary, const Case& c, const LightGrading& grading) {
   const double patch_size = c.mesh.patch_size;
   if (!(patch_size > 0)) throw Error(ErrorCategory::CaseFile, "mesh.patch_size must be positive", c.mesh.where);
   const std::size_t n = mesh.boundary_faces.size();
@@ -209,7 +244,7 @@ void build_patches(TetMesh& mesh, const BoundarySurface& boundary, const Case& c
   for (std::int32_t s = 0; s < num_surfaces; ++s) {
     if (faces_of_surface[s].empty()) continue;
     const Patch surface_patch = *template_of_surface[s];
-    for (const auto& faces : cut_surface(mesh, faces_of_surface[s], info, graph, surface_of, patch_size)) {
+    for (const auto& faces : cut_surface(mesh, faces_of_surface[s], info, graph, surface_of, patch_size, grading)) {
       Patch p;
       p.material = surface_patch.material;
       p.region = surface_patch.region;

@@ -5,6 +5,7 @@
 #include <glm/vec3.hpp>
 
 #include "core/case.h"
+#include "mesh/geometry/light_grading.h"
 #include "mesh/geometry/boundary.h"
 #include "mesh/tet_mesh.h"
 
@@ -30,7 +31,8 @@ TetMesh tetrahedralise(const BoundarySurface& boundary, const MeshSettings& s, c
 // Groups the boundary faces of each planar surface into patches of about patch_size
 // (c.mesh.patch_size), replacing mesh.patches and mesh.boundary_face_patch; each patch lies in
 // one surface, so regions (signs, openings, luminaire faces) and every material (emitting,
-// textured) get patches of their own. Idempotent; ends with validate_topology(mesh).
-void build_patches(TetMesh& mesh, const BoundarySurface& boundary, const Case& c);
+// textured) get patches of their own. Near the lights of `grading` cells are split further
+// (light_grading.h). Idempotent; ends with validate_topology(mesh).
+void build_patches(TetMesh& mesh, const BoundarySurface& boundary, const Case& c, const LightGrading& grading = {});
 
 }  // namespace vst::mesh

@@ -119,7 +119,7 @@ Case load_stage_case(const fs::path& file, const std::vector<std::string>& overr
   return c;
 }
 
-MeshFile build_mesh(const Case& c, ProgressSink* progress) {
+MeshFile build_mesh(const Case& c, ProgressSink* progress, const std::vector<GradingLight>& lights) {
   const DefaultFloatingPoint default_floating_point;
   const auto t_start = Clock::now();
   MeshFile out;
@@ -195,12 +195,27 @@ MeshFile build_mesh(const Case& c, ProgressSink* progress) {
     ProgressStep step(progress, "boundary surface (exact booleans, remeshing)");
     boundary = build_boundary(c);
   }
+  const LightGrading grading{lights, c.mesh.light_grading, c.mesh.patch_size / 16};
+  if (grading.active()) {
+    const std::size_t triangles = boundary.triangles.size();
+    const std::size_t bisections = refine_boundary_near_lights(boundary, grading);
+    std::ostringstream s;
+    s << grading.lights.size() << " point-like lights, light_grading " << grading.grading << ", floor "
+      << grading.floor_size << " m: " << bisections << " bisections, boundary triangles " << triangles << " -> "
+      << boundary.triangles.size();
+    out.provenance["light_grading"] = s.str();
+    spdlog::info("mesh: walls graded near lights: {}", s.str());
+  } else if (!c.lights.empty()) {
+    left_out.push_back(c.mesh.light_grading > 0
+                           ? "wall grading near lights: no point-like light with flux was given to the mesh stage"
+                           : "wall grading near lights: [mesh] light_grading = 0");
+  }
   out.stats.seconds_geometry = seconds_since(t0);
   t0 = Clock::now();
   {
     ProgressStep step(progress, "tetrahedralisation (TetGen)");
     out.mesh = tetrahedralise(boundary, mesh_settings, refine);
-    build_patches(out.mesh, boundary, c);
+    build_patches(out.mesh, boundary, c, grading);
   }
   out.stats.seconds_tetgen = seconds_since(t0);
   validate_topology(out.mesh);
@@ -251,7 +266,7 @@ MeshFile build_mesh(const Case& c, ProgressSink* progress) {
            << " max_tet_volume=" << ms.max_tet_volume << " radius_edge_ratio=" << ms.radius_edge_ratio
            << " min_dihedral=" << ms.min_dihedral << " max_cell_tau=" << ms.max_cell_tau
            << " max_tau_jump=" << ms.max_tau_jump << " min_edge=" << ms.min_edge
-           << " mass_extinction=" << ms.mass_extinction;
+           << " mass_extinction=" << ms.mass_extinction << " light_grading=" << ms.light_grading;
   out.provenance["mesh_settings"] = settings.str();
   out.provenance["stage_key"] = to_text(mesh_key(c));
   std::string lo;
@@ -272,17 +287,24 @@ MeshFile build_mesh(const Case& c, ProgressSink* progress) {
 }
 
 StageKey mesh_key(const Case& c) {
-  StageKey key = stated_keys(c, {"title", "camera", "camera_path", "sensor", "light", "solver", "output", "projection",
+  // The lights shape the walls when they grade them (light_grading.h).
+  const bool graded = c.mesh.light_grading > 0 && !c.lights.empty();
+  std::vector<std::string> unread{"title", "camera", "camera_path", "sensor", "solver", "output", "projection",
                                  "route", "area", "rules", "sign",  // issue 18: judged after the solve
                                  // the optics of soot and walls (the solver's; the mesh keeps names)
                                  "medium.albedo", "medium.asymmetry", "medium.temperature", "medium.optics",
                                  "material.*.reflectance", "material.*.luminance", "material.*.color",
                                  "material.*.texture", "material.*.emissivity", "material.*.temperature",
-                                 "material.*.open_luminance"});
+                                 "material.*.open_luminance"};
+  if (!graded) unread.push_back("light");
+  StageKey key = stated_keys(c, unread);
   std::vector<fs::path> files;
   for (const auto& g : c.geometry) files.push_back(g.file);
   if (!c.medium.file.empty()) files.push_back(c.medium.file);
   if (!c.fds.smv.empty()) files.push_back(c.fds.smv);
+  if (graded)
+    for (const auto& l : c.lights)
+      if (!l.file.empty()) files.push_back(l.file);
   for (const fs::path& f : files) {
     const fs::path rel = f.lexically_relative(c.folder);
     key["file:" + (rel.empty() ? f : rel).generic_string()] = file_hash(f);
@@ -290,8 +312,9 @@ StageKey mesh_key(const Case& c) {
   return key;
 }
 
-fs::path run_mesh_stage(const Case& c, const fs::path& out_dir, ProgressSink* progress) {
-  MeshFile m = build_mesh(c, progress);
+fs::path run_mesh_stage(const Case& c, const fs::path& out_dir, ProgressSink* progress,
+                        const std::vector<GradingLight>& lights) {
+  MeshFile m = build_mesh(c, progress, lights);
   const fs::path h5 = out_dir / "mesh.h5";
   refuse_overwrite_of_inputs(h5, c.input_files());
   {

@@ -6,3 +6,4 @@ vst_test(mesh_geometry_patches_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/patches_te
 vst_test(mesh_geometry_corridor_mesh_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/corridor_mesh_test.cpp LIBS vst_mesh_geometry LABELS unit)
 vst_test(mesh_geometry_tetgen_failure_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/tetgen_failure_test.cpp LIBS vst_mesh_geometry LABELS regression)
 vst_test(mesh_geometry_box_boundary_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/box_boundary_test.cpp LIBS vst_mesh_geometry LABELS unit)
+vst_test(mesh_geometry_light_grading_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/light_grading_test.cpp LIBS vst_mesh_geometry LABELS unit)

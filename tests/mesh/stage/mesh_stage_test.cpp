@@ -175,3 +175,31 @@ TEST(MeshStage, MeshIsTheSameInEveryCallAndFloatingPointMode) {
   expect_same(again);
 #endif
 }
+
+TEST(MeshStage, LightsGradeTheWallsAndEnterTheStageKey) {
+  Case c = load_case(kCorridor);
+  const mesh::MeshFile plain = mesh::build_mesh(c);
+  // An isotropic lamp 0.1 m under the ceiling, away from the luminaire box.
+  const std::vector<mesh::GradingLight> lamp{{"lamp", {1.0, 0.6, 2.3}, nullptr}};
+  const mesh::MeshFile graded = mesh::build_mesh(c, nullptr, lamp);
+  mesh::validate_topology(graded.mesh);
+  EXPECT_GT(graded.mesh.patches.size(), plain.mesh.patches.size() + 50);
+  EXPECT_NEAR(graded.stats.tet_volume_sum, kCorridorVolume, 1e-9 * kCorridorVolume);
+  EXPECT_EQ(plain.provenance.count("light_grading"), 0u);
+  ASSERT_EQ(graded.provenance.count("light_grading"), 1u);
+  EXPECT_NE(graded.provenance.at("light_grading").find("bisections"), std::string::npos);
+  // The lights shape a graded mesh, so they are part of its key; with grading off they are not.
+  auto has_light_key = [](const StageKey& k) {
+    for (const auto& [name, value] : k)
+      if (name.rfind("light", 0) == 0) return true;
+    return false;
+  };
+  EXPECT_TRUE(has_light_key(mesh::mesh_key(c)));
+  const Case moved = load_case(kCorridor, {"light.downlight_1.position=[2.5, 0.6, 2.295]"});
+  EXPECT_NE(to_text(mesh::mesh_key(moved)), to_text(mesh::mesh_key(c)));
+  EXPECT_FALSE(has_light_key(mesh::mesh_key(load_case(kCorridor, {"mesh.light_grading=0"}))));
+  c.mesh.light_grading = 0;
+  const mesh::MeshFile off = mesh::build_mesh(c, nullptr, lamp);
+  EXPECT_EQ(off.mesh.patches.size(), plain.mesh.patches.size());
+  EXPECT_NE(off.provenance.at("left_out").find("light_grading = 0"), std::string::npos);
+}

@@ -10,3 +10,4 @@ vst_test(direct_emitter_cells_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/emitter_cel
          LIBS vst_test_direct_scenes vst_solver_direct OpenMP::OpenMP_CXX LABELS unit)
 vst_test(direct_tet_source_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/tet_source_test.cpp
          LIBS vst_test_direct_scenes vst_solver_direct OpenMP::OpenMP_CXX LABELS unit)
+vst_test(direct_grading_lights_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/grading_lights_test.cpp LIBS vst_solver_direct LABELS unit)
