@@ -395,6 +395,8 @@ ProjectionSettings read_projection(TableReader r) {
   p.far_size_ratio = r.in_range("far_size_ratio", p.far_size_ratio, 0.0, 1.0);
   p.far_tolerance = r.in_range("far_tolerance", p.far_tolerance, 1e-9, 0.1);
   p.far_shadow_share = r.in_range("far_shadow_share", p.far_shadow_share, 0.0, 0.1);
+  p.observer_age = r.in_range("observer_age", p.observer_age, 0.0, 120.0);
+  p.eye_pigmentation = r.in_range("eye_pigmentation", p.eye_pigmentation, 0.0, 1.0);
   r.finish();
   return p;
 }

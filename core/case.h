@@ -240,6 +240,8 @@ struct ProjectionSettings {
   int panel_order = 3;         // deterministic: Gauss-Legendre points per panel
   double far_size_ratio = 0.2;  // deterministic: tet size / distance up to which a node joins the far field (0: off)
   double far_tolerance = 1e-3;  // deterministic: largest relative error of the far field at a tet's centroid
+  double observer_age = 60;        // years, CIE 146 disability glare: the observer's age (projection/disability_glare.h)
+  double eye_pigmentation = 0.5;   // -, CIE 146: 0 very dark, 0.5 brown, 1 light blue eyes
   double far_shadow_share = 1e-2;  // deterministic: a node's share of a tet's light below which its shadow edge there is smooth
   SourceLocation where;
 };

@@ -118,6 +118,8 @@ Json sign_json(const SignVerdict& v, const FrameRef& f) {
       .set("L_safety", v.l_safety)
       .set("L_contrast", v.l_contrast)
       .set("L_surround", v.l_surround)
+      .set("L_veil", v.glare.l_veil)
+      .set("glare_source", v.glare.strongest)
       .set("contrast", v.contrast)
       .set("internal_contrast", v.internal_contrast)
       .set("luminance_ratio", v.ratio)

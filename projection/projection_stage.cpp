@@ -343,7 +343,11 @@ void judge_signs(const Context& ctx, const FrameScene& fs, std::size_t ci, const
   for (std::size_t k = 0; k < signs.size() && r.coverage.size() == signs.size(); ++k) {
     const JinEstimate jin = jin_estimate(signs[k], cam.settings().position, ctx.scene.camera_tets[ci], ctx.scene.walker,
                                          fs.medium, ctx.bands, ctx.criteria);
-    const SignVerdict v = sign_verdict(signs[k], cam, r.coverage[k], y, jin, ctx.criteria);
+    const VeilingGlare glare =
+        fs.engine ? veiling_luminance(cam.settings().position, ctx.scene.camera_tets[ci], signs[k].centre, ctx.scene.lights,
+                                      fs.engine->transmittance(), ctx.bands, ctx.criteria.observer)
+                  : VeilingGlare{};
+    const SignVerdict v = sign_verdict(signs[k], cam, r.coverage[k], y, jin, glare, ctx.criteria);
     out.records.signs.push(sign_json(v, fs.frame));
     out.history.push_back({v.sign, v.camera, int(fs.frame.index), fs.frame.time, v});
     ++out.report.signs;
@@ -469,6 +473,7 @@ ProjectionReport run_projection_stage(const Case& c, const mesh::MeshFile& file,
   ProjectionReport report;
   SignCriteria criteria = options.criteria;
   criteria.fds_visibility_factor = c.medium.visibility_factor;
+  criteria.observer = GlareObserver{c.projection.observer_age, c.projection.eye_pigmentation};
   const optics::BandSet bands = optics::BandSet::from_settings(c.solver);
   Request request = check_request(c, file, solution, options, cameras, frame_filter);
   if (options.merge) read_earlier(out_dir, bands, request);

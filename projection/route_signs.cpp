@@ -141,6 +141,10 @@ SignSight sight_sign(const GuideSign& sign, const glm::dvec3& eye, std::int32_t 
   s.seen.l_surround = l_surround;
   s.seen.has_surround = !sign.surround.empty();
   s.seen.two_parts = two;
+  if (g.direct)
+    s.seen.l_veil = veiling_luminance(eye, eye_tet, sign.info.centre, g.direct->lights(), g.direct->transmittance(), bands,
+                                      criteria.observer)
+                        .l_veil;
   s.judged = judge_sign(s.seen, criteria);
   s.visible = s.line_of_sight && s.judged.visible;
   s.legible = s.line_of_sight && s.judged.legible;
@@ -206,7 +210,7 @@ GuidanceFrame RouteGuidance::evaluate(const GatherScene& scene, const optics::Ba
       << " m above the floor) and guiding sign: distances in m, luminances in cd/m^2 as seen through the frame's "
          "smoke, max_distance = Z h (EN 1838:2013 clause 5), jin_S and fds_visibility in m; nan = not seen\n";
   csv << "route,s,eye_x,eye_y,eye_z,sign,distance,max_distance,line_of_sight,L_face,L_safety,L_contrast,L_surround,"
-         "contrast,internal,ratio,visible,legible,within_distance,jin_S,fds_visibility\n";
+         "L_veil,contrast,internal,ratio,visible,legible,within_distance,jin_S,fds_visibility\n";
   std::size_t guided = 0;
   for (std::size_t i = 0; i < points_.size(); ++i) {
     const GuidePoint& p = points_[i];
@@ -221,7 +225,8 @@ GuidanceFrame RouteGuidance::evaluate(const GatherScene& scene, const optics::Ba
       csv << c_.routes[p.route].name << ',' << number(p.s) << ',' << number(p.eye.x) << ',' << number(p.eye.y) << ','
           << number(p.eye.z) << ',' << sign.name << ',' << number(s.distance) << ',' << number(s.max_distance) << ','
           << flag(s.line_of_sight) << ',' << number(s.seen.l_face) << ',' << number(s.seen.l_safety) << ','
-          << number(s.seen.l_contrast) << ',' << number(s.seen.l_surround) << ',' << number(s.judged.contrast) << ','
+          << number(s.seen.l_contrast) << ',' << number(s.seen.l_surround) << ',' << number(s.seen.l_veil) << ','
+          << number(s.judged.contrast) << ','
           << number(s.judged.internal_contrast) << ',' << number(s.judged.ratio) << ',' << flag(s.visible) << ','
           << flag(s.legible) << ',' << flag(s.within_distance) << ',' << number(s.jin.s) << ','
           << number(s.jin.s_fds) << '\n';

@@ -34,6 +34,10 @@ std::string escape(const std::string& s) {
 }
 
 constexpr const char* kCsvHeader =
+    "sign,camera,frame,time_s,visible,legible,contrast,L_face,L_surround,distance_m,jin_S_m,fds_visibility_m,"
+    "internal_contrast,L_veil";
+// The header before the legibility columns: such files still merge (the new columns read nan).
+constexpr const char* kCsvHeaderV1 =
     "sign,camera,frame,time_s,visible,legible,contrast,L_face,L_surround,distance_m,jin_S_m,fds_visibility_m";
 
 }  // namespace
@@ -45,7 +49,8 @@ std::string sign_history_csv(const std::vector<SignHistoryRow>& rows) {
     const SignVerdict& v = r.verdict;
     s << '"' << r.sign << "\",\"" << r.camera << "\"," << r.frame << ',' << num(r.time) << ',' << v.visible << ','
       << v.legible << ',' << num(v.contrast) << ',' << num(v.l_face) << ',' << num(v.l_surround) << ','
-      << num(v.jin.distance) << ',' << num(v.jin.s) << ',' << num(v.jin.s_fds) << '\n';
+      << num(v.jin.distance) << ',' << num(v.jin.s) << ',' << num(v.jin.s_fds) << ',' << num(v.internal_contrast) << ','
+      << num(v.glare.l_veil) << '\n';
   }
   return s.str();
 }
@@ -55,13 +60,16 @@ std::vector<SignHistoryRow> parse_sign_history_csv(const std::string& text, cons
   std::istringstream in(text);
   std::string line;
   int line_no = 0;
+  std::size_t columns = 14;
   auto fail = [&](const std::string& what) {
     throw Error(ErrorCategory::InputFile, what + ": cannot merge this run's sign verdicts into it", {file, line_no});
   };
   while (std::getline(in, line)) {
     ++line_no;
     if (line_no == 1) {
-      if (line != kCsvHeader) fail("not a VST signs.csv (its header differs)");
+      if (line == kCsvHeader) columns = 14;
+      else if (line == kCsvHeaderV1) columns = 12;
+      else fail("not a VST signs.csv (its header differs)");
       continue;
     }
     if (line.empty()) continue;
@@ -80,9 +88,11 @@ std::vector<SignHistoryRow> parse_sign_history_csv(const std::string& text, cons
         p = q + 1;
       }
     }
-    if (cols.size() != 12) fail("expected 12 columns, found " + std::to_string(cols.size()));
-    double v[10];
-    for (int i = 0; i < 10; ++i) {
+    if (cols.size() != columns)
+      fail("expected " + std::to_string(columns) + " columns, found " + std::to_string(cols.size()));
+    double v[12] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, std::numeric_limits<double>::quiet_NaN(),
+                    std::numeric_limits<double>::quiet_NaN()};
+    for (int i = 0; i < int(columns) - 2; ++i) {
       const std::string& c = cols[std::size_t(i) + 2];
       char* end = nullptr;
       v[i] = std::strtod(c.c_str(), &end);
@@ -103,6 +113,8 @@ std::vector<SignHistoryRow> parse_sign_history_csv(const std::string& text, cons
     r.verdict.jin.distance = v[7];
     r.verdict.jin.s = v[8];
     r.verdict.jin.s_fds = v[9];
+    r.verdict.internal_contrast = v[10];
+    r.verdict.glare.l_veil = v[11];
     if (double(r.frame) != v[0] || r.frame < 0) fail("the frame is not a whole number >= 0");
     rows.push_back(std::move(r));
   }

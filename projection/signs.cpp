@@ -51,17 +51,20 @@ std::vector<SignInfo> find_signs(const Case& c, const SurfaceShading& surfaces, 
 SignJudgement judge_sign(const SignLuminance& l, const SignCriteria& criteria) {
   SignJudgement j;
   j.contrast = j.internal_contrast = j.ratio = kNaN;
+  // The veil lies over everything the eye sees: it adds to both luminances of a contrast.
+  const double veil = l.l_veil > 0 ? l.l_veil : 0.0;
   if (l.has_surround) {
-    j.contrast = ratio_or_nan(l.l_face - l.l_surround, l.l_surround);
-    if (l.l_surround == 0 && l.l_face > 0) j.contrast = std::numeric_limits<double>::infinity();
+    j.contrast = ratio_or_nan(l.l_face - l.l_surround, l.l_surround + veil);
+    if (l.l_surround + veil == 0 && l.l_face > 0) j.contrast = std::numeric_limits<double>::infinity();
   }
   if (l.two_parts) {
-    j.internal_contrast = ratio_or_nan(l.l_contrast - l.l_safety, l.l_safety);
-    j.ratio = ratio_or_nan(l.l_contrast, l.l_safety);
+    j.internal_contrast = ratio_or_nan(l.l_contrast - l.l_safety, l.l_safety + veil);
+    j.ratio = ratio_or_nan(l.l_contrast, l.l_safety);  // of the sign itself (EN 1838), no veil
   }
   j.visible = std::abs(j.contrast) >= criteria.threshold_contrast;  // false for NaN
   const bool bright = l.l_safety >= criteria.min_safety_luminance;
-  j.legible = bright && (l.two_parts ? j.internal_contrast >= criteria.threshold_contrast : j.visible);
+  // Read only once noticed (see signs.h): legible implies visible.
+  j.legible = j.visible && bright && (!l.two_parts || j.internal_contrast >= criteria.threshold_contrast);
   return j;
 }
 
@@ -107,11 +110,13 @@ JinEstimate jin_estimate(const SignInfo& sign, const glm::dvec3& eye, std::int32
 }
 
 SignVerdict sign_verdict(const SignInfo& sign, const CameraModel& camera, const RegionCoverage& cov,
-                         const std::vector<double>& lum, const JinEstimate& jin, const SignCriteria& criteria) {
+                         const std::vector<double>& lum, const JinEstimate& jin, const VeilingGlare& glare,
+                         const SignCriteria& criteria) {
   SignVerdict v;
   v.sign = sign.name;
   v.camera = camera.settings().name;
   v.jin = jin;
+  v.glare = glare;
   v.l_face = v.l_safety = v.l_contrast = v.l_surround = kNaN;
   v.contrast = v.internal_contrast = v.ratio = kNaN;
   const int W = camera.width(), H = camera.height();
@@ -183,7 +188,7 @@ SignVerdict sign_verdict(const SignInfo& sign, const CameraModel& camera, const 
   if (v.surround_pixels) v.l_surround = sum_r / static_cast<double>(v.surround_pixels);
 
   SignLuminance seen{v.l_face, v.l_safety, v.l_contrast, v.l_surround, v.surround_pixels > 0,
-                     sign.textured && n_s && n_c};
+                     sign.textured && n_s && n_c, glare.l_veil};
   const SignJudgement j = judge_sign(seen, criteria);
   v.contrast = j.contrast;
   v.internal_contrast = j.internal_contrast;

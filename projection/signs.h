@@ -17,16 +17,25 @@
 // | L_contrast     | mean over the other face pixels (untextured sign: L_safety = L_contrast =   | cd/m^2 |
 // |                | L_face)                                                                     |        |
 // | L_surround     | mean luminance of the surround                                              | cd/m^2 |
-// | contrast       | Weber contrast (L_face - L_surround) / L_surround                           | -      |
-// | internal       | (L_contrast - L_safety) / L_safety: the pictogram against its own field     | -      |
+// | L_veil         | veiling luminance of disability glare at the eye from the lights near the   | cd/m^2 |
+// |                | line of sight (disability_glare.h, CIE 146:2002); it adds to every luminance |        |
+// |                | the eye sees, so it enters each contrast's denominator                      |        |
+// | contrast       | Weber contrast (L_face - L_surround) / (L_surround + L_veil)                 | -      |
+// | internal       | (L_contrast - L_safety) / (L_safety + L_veil): the pictogram against its own | -      |
+// |                | field, as the eye sees it (the smoke's forward-scatter halo is in the pixels)|        |
 // | ratio          | L_contrast / L_safety (EN 1838 asks 5..15 of the sign itself)               | -      |
 //
-// Criteria (SignCriteria; sources in docs/projection.md):
-// - visible: |contrast| >= delta_c, the threshold contrast (0.05, the upper end of the
+// Criteria (SignCriteria; sources in docs/projection.md). Noticing comes before reading: a
+// sign's message is read only once the sign itself is detected (the detection, recognition,
+// identification order of visual tasks, CIE 19/2 1981; Boyce, Human Factors in Lighting, 3rd
+// ed., ch. 4), so legible implies visible and the two can never disagree the other way:
+// - visible (noticed): |contrast| >= delta_c, the threshold contrast (0.05, the upper end of the
 //   0.01-0.05 range in Jin 1978's derivation of the visibility formula);
-// - legible: L_safety >= 2 cd/m^2 (EN 1838:2013 / ISO 3864-1: safety colour luminance of an
-//   internally illuminated sign in every relevant direction) and, for a textured sign,
-//   internal >= delta_c (the pictogram stands out of its field), for a plain one: visible.
+// - legible (read): visible, and L_safety >= 2 cd/m^2 (EN 1838:2013 / ISO 3864-1: safety colour
+//   luminance of an internally illuminated sign in every relevant direction), and for a
+//   textured sign internal >= delta_c (the pictogram stands out of its own field). A sign too
+//   bright for the smoke fails here: its halo fills the letters and internal drops; one beside
+//   a luminaire fails on the veil.
 //
 // Jin's estimate (Jin 1978, 2002; SFPE Handbook ch. "Visibility and human behavior in fire
 // smoke"): S = C / K_mean with K_mean the path-averaged extinction from the eye to the sign
@@ -39,6 +48,7 @@
 #include "core/case.h"
 #include "mesh/field/tet_walker.h"
 #include "projection/camera.h"
+#include "projection/disability_glare.h"
 #include "projection/render.h"
 #include "projection/surfaces.h"
 #include "solver/direct/medium_optics.h"
@@ -55,6 +65,7 @@ struct SignCriteria {
   // each verdict so the user sees where the point rule and the rendered view disagree.
   double fds_visibility_factor = 3.0;  // -, FDS VISIBILITY_FACTOR ([medium] visibility_factor)
   double fds_max_visibility = 30.0;    // m, FDS MAXIMUM_VISIBILITY
+  GlareObserver observer;              // CIE 146 disability glare ([projection] observer_age, eye_pigmentation)
 };
 
 struct SignInfo {
@@ -89,6 +100,7 @@ struct SignLuminance {
   double l_face = 0, l_safety = 0, l_contrast = 0, l_surround = 0;  // cd/m^2, as in the table above
   bool has_surround = false;  // some of the surround was seen
   bool two_parts = false;     // a textured sign with both its safety and its contrast colour seen
+  double l_veil = 0;          // cd/m^2, disability glare's veiling luminance at the eye (disability_glare.h)
 };
 
 // The contrasts and the criteria of the table above, in one place so that the camera verdict
@@ -107,11 +119,13 @@ struct SignVerdict {
   double l_face = 0, l_safety = 0, l_contrast = 0, l_surround = 0;  // cd/m^2
   double contrast = 0, internal_contrast = 0, ratio = 0;            // - (NaN when undefined)
   bool visible = false, legible = false;
+  VeilingGlare glare;  // the veil at the camera's eye, looking at the sign
   JinEstimate jin;
 };
 
 // coverage: the render's coverage of sign.region; luminance: per pixel (row-major).
 SignVerdict sign_verdict(const SignInfo& sign, const CameraModel& camera, const RegionCoverage& coverage,
-                         const std::vector<double>& luminance, const JinEstimate& jin, const SignCriteria& criteria);
+                         const std::vector<double>& luminance, const JinEstimate& jin, const VeilingGlare& glare,
+                         const SignCriteria& criteria);
 
 }  // namespace vst::projection

@@ -10,6 +10,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "mesh/stage/mesh_stage.h"
+#include "solver/direct/grading_lights.h"
 #include "solver/stage/frame_problem.h"
 #include "solver/transport/problem.h"
 #include "validation/scene.h"
@@ -143,7 +144,7 @@ bool judge(StiffResult& r) {
 std::vector<StiffResult> run_case(const StiffCase& sc, const fs::path& folder, const RunOptions& o, CaseInfo* info) {
   const auto t0 = Clock::now();
   const Case c = mesh::load_stage_case(folder / sc.case_file, sc.overrides);
-  const mesh::MeshFile file = mesh::build_mesh(c);
+  const mesh::MeshFile file = mesh::build_mesh(c, nullptr, direct::grading_lights(c));
   const solver::FrameProblem fp(c, file, 0);
   CaseInfo ci;
   ci.seconds_setup = since(t0);

@@ -146,6 +146,7 @@ public:
 
   const DirectSettings& settings() const { return settings_; }
   const Transmittance& transmittance() const { return transmittance_; }
+  const SceneLights& lights() const { return lights_; }
   int num_bands() const { return medium_.num_bands(); }
 
   // (a) Direct light at a point: E on the plane of `normal` (unit; for a surface point the

@@ -191,7 +191,12 @@ Verdicts both_verdicts(testing::BoxScene s, const glm::dvec3& eye) {
   const RenderResult r = render(cam, *lit->deterministic, tet, ro, nullptr);
   const SignCriteria k;
   const JinEstimate jin = jin_estimate(st.signs[0], eye, tet, *lit->walker, lit->medium, lit->bands, k);
-  return {sign_verdict(st.signs[0], cam, r.coverage[0], r.image.luminance(lit->bands), jin, k),
+  // The same veil at the same eye for both: sight_sign takes it from the gatherer's engine.
+  const GatherScene& g = lit->deterministic->scene();
+  const VeilingGlare glare = g.direct ? veiling_luminance(eye, tet, st.signs[0].centre, g.direct->lights(),
+                                                          g.direct->transmittance(), lit->bands, k.observer)
+                                      : VeilingGlare{};
+  return {sign_verdict(st.signs[0], cam, r.coverage[0], r.image.luminance(lit->bands), jin, glare, k),
           sight_sign(st.guidance->signs()[0], eye, tet, *lit->deterministic, lit->s.file.mesh, lit->bands, k, 1)};
 }
 

@@ -57,7 +57,7 @@ SignVerdict verdict_of(const SignScene& sc, SignInfo* info_out = nullptr) {
   SignCriteria k;
   JinEstimate jin = jin_estimate(signs[0], cam.settings().position, tet, walker, medium, bands, k);
   if (info_out) *info_out = signs[0];
-  return sign_verdict(signs[0], cam, r.coverage[0], r.image.luminance(bands), jin, k);
+  return sign_verdict(signs[0], cam, r.coverage[0], r.image.luminance(bands), jin, VeilingGlare{}, k);
 }
 
 TEST(Signs, JinEstimateIsCOverKInHomogeneousSmoke) {
@@ -143,7 +143,7 @@ TEST(Signs, VerdictFromSyntheticCoverage) {
   SignInfo info;
   info.name = "s";
   info.emitting = true;
-  SignVerdict v = sign_verdict(info, cam, cov, lum, JinEstimate{}, SignCriteria{});
+  SignVerdict v = sign_verdict(info, cam, cov, lum, JinEstimate{}, VeilingGlare{}, SignCriteria{});
   EXPECT_EQ(v.face_pixels, 4u);
   EXPECT_EQ(v.ring_width, 2);
   EXPECT_EQ(v.surround_pixels, 6u * 6u - 4u);
@@ -154,13 +154,13 @@ TEST(Signs, VerdictFromSyntheticCoverage) {
   // Below the contrast threshold: not visible, so an untextured sign is not legible.
   for (double& l : lum) l = 50;
   for (int i : {44, 45, 54, 55}) lum[std::size_t(i)] = 51;
-  v = sign_verdict(info, cam, cov, lum, JinEstimate{}, SignCriteria{});
+  v = sign_verdict(info, cam, cov, lum, JinEstimate{}, VeilingGlare{}, SignCriteria{});
   EXPECT_NEAR(v.contrast, 0.02, 1e-12);
   EXPECT_FALSE(v.visible);
   EXPECT_FALSE(v.legible);
   // Out of view: no coverage.
   std::fill(cov.hits.begin(), cov.hits.end(), 0u);
-  v = sign_verdict(info, cam, cov, lum, JinEstimate{}, SignCriteria{});
+  v = sign_verdict(info, cam, cov, lum, JinEstimate{}, VeilingGlare{}, SignCriteria{});
   EXPECT_FALSE(v.in_view);
   EXPECT_FALSE(v.legible);
 }

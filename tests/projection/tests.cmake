@@ -43,3 +43,5 @@ vst_test(projection_study_report_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/study_re
 # EN 1838 viewing distance, camera and route verdicts agreeing, first unguided times.
 vst_test(projection_route_signs_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/route_signs_test.cpp
          LIBS vst_test_projection_scenes vst_projection LABELS unit)
+vst_test(projection_disability_glare_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/disability_glare_test.cpp
+         LIBS vst_test_projection_scenes vst_projection LABELS unit)
