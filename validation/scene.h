@@ -6,13 +6,14 @@
 #include "projection/gather.h"
 #include "projection/surfaces.h"
 #include "solver/direct/direct_light.h"
+#include "solver/direct/grading_lights.h"
 #include "solver/optics/bands.h"
 
 namespace vst::validation {
 
 struct ValidationScene {
   explicit ValidationScene(const Case& c)
-      : file(mesh::build_mesh(c)),
+      : file(mesh::build_mesh(c, nullptr, direct::grading_lights(c))),  // graded as vst run grades it
         bands(optics::BandSet::from_settings(c.solver)),
         walker(file.mesh),
         medium(direct::MediumOptics::from_mesh_file(file, 0, c.medium, bands)),
