@@ -165,16 +165,20 @@ private:
 
 }  // namespace
 
+// Longest triangle edge per allowed cell edge. Triangles as long as the cell: a graded patch
+// then holds a few of them. Half the cell (the ratio of the default surface_edge) gave the
+// same patches but 2.1x the office floor's tets (244,751 -> 517,440; 274,839 at this ratio), and
+// on the Cycles scene the lamp glow within 0.5 % of it at half the tets.
+constexpr double kEdgesPerCell = 1.0;
 std::size_t refine_boundary_near_lights(BoundarySurface& s, const LightGrading& grading) {
   if (!grading.active()) return 0;
-  // A triangle is fine when its longest edge is at most half the patch size allowed there, the
-  // ratio of the default surface_edge = patch_size / 2.
+  // A triangle is fine when its longest edge is at most the patch size allowed there.
   auto too_long = [&](std::int32_t t) {
     const auto& v = s.triangles[std::size_t(t)];
     const glm::dvec3 a = s.points[std::size_t(v[0])], b = s.points[std::size_t(v[1])], c = s.points[std::size_t(v[2])];
     const double edge = std::sqrt(std::max({glm::dot(b - a, b - a), glm::dot(c - b, c - b), glm::dot(a - c, a - c)}));
     const glm::dvec3 n = glm::normalize(glm::cross(b - a, c - a));
-    return grading.must_split(2 * edge, [&](const glm::dvec3& l) { return closest_point_on_triangle(l, a, b, c); }, n);
+    return grading.must_split(kEdgesPerCell * edge, [&](const glm::dvec3& l) { return closest_point_on_triangle(l, a, b, c); }, n);
   };
   Bisector bisector(s);
   std::deque<std::int32_t> queue;

@@ -11,7 +11,7 @@
 //
 // | symbol | meaning                                                       | unit |
 // |--------|---------------------------------------------------------------|------|
-// | s      | patch (grid cell) edge; boundary triangles keep edges <= s/2  | m    |
+// | s      | patch (grid cell) edge; boundary triangles keep edges <= s    | m    |
 // | d      | distance from the light to the cell's nearest point           | m    |
 // | theta  | angle between the wall normal and the light, at that point    | rad  |
 // | i      | relative intensity I(direction) / (Phi / 4 pi) of the light    | -    |
@@ -55,7 +55,7 @@ struct LightGrading {
 
 // Splits boundary triangles (longest-edge bisection along the longest-edge propagation path,
 // Rivara 1997, so the mesh stays conforming and no angle falls below half the smallest
-// before) until every triangle's longest edge is <= max(s_floor, allowed_size) / 2 at the
+// before) until every triangle's longest edge is <= max(s_floor, allowed_size) at the
 // triangle's point nearest to each light. Midpoints of straight edges keep every planar
 // surface and its border exact. Returns the number of bisections.
 std::size_t refine_boundary_near_lights(BoundarySurface& boundary, const LightGrading& grading);

@@ -103,14 +103,14 @@ TEST(LightGrading, BisectionKeepsTheBoundaryExactAndMeetsTheRule) {
     const glm::dvec3 a = s.points[v[0]], b = s.points[v[1]], cc = s.points[v[2]];
     const double edge = std::max({glm::length(b - a), glm::length(cc - b), glm::length(a - cc)});
     const glm::dvec3 n = glm::normalize(glm::cross(b - a, cc - a));
-    EXPECT_FALSE(lg.must_split(2 * edge, [&](const glm::dvec3& l) { return closest_point_on_triangle(l, a, b, cc); }, n))
+    EXPECT_FALSE(lg.must_split(edge, [&](const glm::dvec3& l) { return closest_point_on_triangle(l, a, b, cc); }, n))
         << "triangle " << t << " edge " << edge;
     const glm::dvec3 mid = (a + b + cc) / 3.0;
     if (std::abs(mid.z - 2.4) < 1e-12 && glm::length(glm::dvec3(mid.x - 2.0, mid.y - 0.6, 0)) < 0.02)
       foot_edge = std::max(foot_edge, edge);
   }
   EXPECT_GT(foot_edge, 0);
-  EXPECT_LE(foot_edge, 0.5 * 0.035 + 1e-12);
+  EXPECT_LE(foot_edge, 0.035 + 1e-12);
   // Far from the lamp the triangles are untouched: the floor at x > 4 keeps its edges.
   auto long_floor_edges = [](const BoundarySurface& b) {
     int n = 0;
