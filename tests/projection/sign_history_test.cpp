@@ -91,6 +91,27 @@ TEST(SignHistory, CsvReadsBackAsWritten) {
   }
 }
 
+TEST(SignHistory, LegibilityColumnsRoundTripAndOlderFilesStillMerge) {
+  std::vector<SignHistoryRow> r = rows();
+  r[0].verdict.internal_contrast = 2.5;
+  r[0].verdict.glare.l_veil = 1.25;
+  const std::vector<SignHistoryRow> back = parse_sign_history_csv(sign_history_csv(r), "signs.csv");
+  EXPECT_EQ(back[0].verdict.internal_contrast, 2.5);
+  EXPECT_EQ(back[0].verdict.glare.l_veil, 1.25);
+  // A signs.csv written before the internal_contrast and L_veil columns: read, those as NaN.
+  const std::string v1 =
+      "sign,camera,frame,time_s,visible,legible,contrast,L_face,L_surround,distance_m,jin_S_m,fds_visibility_m\n"
+      "\"EXIT\",\"a\",2,20,1,0,0.5,10,6.5,4,16,30\n";
+  const std::vector<SignHistoryRow> old = parse_sign_history_csv(v1, "signs.csv");
+  ASSERT_EQ(old.size(), 1u);
+  EXPECT_EQ(old[0].frame, 2);
+  EXPECT_EQ(old[0].verdict.contrast, 0.5);
+  EXPECT_TRUE(std::isnan(old[0].verdict.internal_contrast));
+  EXPECT_TRUE(std::isnan(old[0].verdict.glare.l_veil));
+  // ... but a row of the other width under either header is refused.
+  EXPECT_THROW(parse_sign_history_csv(v1 + "\"EXIT\",\"a\",3,30,1,0,0.5,10,6.5,4,16,30,1,1\n", "signs.csv"), Error);
+}
+
 TEST(SignHistory, MergeReplacesTheRenderedImagesRowsAndKeepsTheRest) {
   const std::vector<SignHistoryRow> earlier = rows();  // EXIT x {a, b} x frames 0..3
   std::vector<SignHistoryRow> now;
