@@ -138,7 +138,8 @@ void signs_section(std::ostringstream& md, const StudyReportInput& in) {
     return;
   }
   md << "Per sign and camera, from the rendered images (docs/projection.md, \"Sign verdicts\"): visible (|contrast| "
-        ">= threshold) and legible (safety colour >= 2 cd/m2 and the pictogram stands out). "
+        ">= threshold, the disability-glare veil L_veil of lights near the line of sight counted) and legible (visible, "
+        "safety colour >= 2 cd/m2 and the pictogram stands out). "
         "[signs.csv](../signs.csv), [signs.svg](../signs.svg).\n\n";
   std::vector<std::pair<std::string, std::string>> keys;
   for (const SignHistoryRow& r : in.sign_history)
@@ -146,14 +147,14 @@ void signs_section(std::ostringstream& md, const StudyReportInput& in) {
   for (const auto& [sign, camera] : keys) {
     std::optional<double> lost;
     md << "**" << sign << "** seen from **" << camera << "**\n\n| t | in view | visible | legible | contrast | "
-       << "L_safety (cd/m2) | distance (m) | Jin S (m) |\n|---|---|---|---|---|---|---|---|\n";
+       << "L_safety (cd/m2) | L_veil (cd/m2) | distance (m) | Jin S (m) |\n|---|---|---|---|---|---|---|---|---|\n";
     for (const SignHistoryRow& r : in.sign_history) {
       if (r.sign != sign || r.camera != camera) continue;
       const SignVerdict& v = r.verdict;
       if (!v.legible && (!lost || r.time < *lost)) lost = r.time;
       md << "| " << num(r.time) << " s | " << (v.in_view ? "yes" : "no") << " | " << (v.visible ? "yes" : "no") << " | "
          << (v.legible ? "yes" : "**no**") << " | " << num(v.contrast) << " | " << num(v.l_safety) << " | "
-         << num(v.jin.distance) << " | " << num(v.jin.s) << " |\n";
+         << num(v.glare.l_veil) << " | " << num(v.jin.distance) << " | " << num(v.jin.s) << " |\n";
     }
     md << "\nFirst not legible: " << when(lost, "never (legible in every frame)") << ".\n\n";
   }

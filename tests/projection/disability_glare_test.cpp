@@ -87,7 +87,9 @@ TEST(SignJudgement, ReadingNeedsNoticingForAnyLuminancesAndVeil) {
     s.two_parts = i % 2 == 0;
     s.l_veil = i % 3 == 0 ? 0.0 : veil(rng);
     const SignJudgement j = judge_sign(s, k);
-    if (j.legible) EXPECT_TRUE(j.visible) << "case " << i;
+    if (j.legible) {
+      EXPECT_TRUE(j.visible) << "case " << i;
+    }
     legible += j.legible;
   }
   EXPECT_GT(legible, 100);  // the property is not vacuous
