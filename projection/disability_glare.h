@@ -33,7 +33,7 @@
 namespace vst::projection {
 
 struct GlareObserver {
-  double age = 60;            // years, A (an older evacuee: the veil doubles from 25 to 60)
+  double age = 60;            // years, A (an older evacuee: the age term is 1.8x a 25-year-old's)
   double pigmentation = 0.5;  // -, p (brown eyes)
 };
 
